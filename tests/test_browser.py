@@ -1,0 +1,45 @@
+"""The built book in a real browser (Debian's chromium): math typeset by the local
+MathJax, every image loaded and described, no console errors, no request that leaves
+the machine. A screenshot of each page goes to _build/screenshots/."""
+
+from __future__ import annotations
+
+import pytest
+
+from browser_audit import audit_page
+from pages import toc_files
+
+pytestmark = pytest.mark.browser
+
+PAGES = toc_files()
+
+
+@pytest.mark.parametrize("page", PAGES)
+def test_page_renders_offline(browser, serve_html, page):
+    audit = audit_page(browser, f"{serve_html}/{page}.html", screenshot=page.replace("/", "_"))
+    assert not audit.problems, "\n".join(audit.problems)
+
+
+def test_math_is_typeset_on_the_intro(browser, serve_html):
+    audit = audit_page(browser, f"{serve_html}/{PAGES[0]}.html")
+    assert audit.math_count > 0, "MathJax typeset nothing on the intro page"
+
+
+BAD_PAGE = """<!doctype html><html><head><title>bad</title></head><body>
+<p>Inline math that never gets typeset: <span class="math">\\(x^2\\)</span></p>
+<img src="missing.png" alt="">
+<img src="https://example.invalid/remote.png" alt="a remote picture">
+<script>console.error("boom")</script>
+</body></html>"""
+
+
+def test_audit_catches_a_bad_page(browser, tmp_path):
+    """The checks above can fail: a page with each fault is reported for each."""
+    page = tmp_path / "bad.html"
+    page.write_text(BAD_PAGE)
+    problems = "\n".join(audit_page(browser, page.as_uri(), settle_ms=0).problems)
+    assert "not typeset" in problems
+    assert "image without alt text" in problems
+    assert "image did not load" in problems
+    assert "console error: boom" in problems
+    assert "request leaves the machine: https://example.invalid/remote.png" in problems

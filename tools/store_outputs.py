@@ -1,0 +1,47 @@
+"""Execute chapter notebooks and store only the outputs that nbval checks.
+
+Usage::
+
+    .venv/bin/python tools/store_outputs.py chapters/09-thandle-inertia.ipynb [...]
+
+A cell whose source contains ``# NBVAL_CHECK_OUTPUT`` keeps its text output
+(what it printed), which ``pytest --nbval-lax`` then compares on every run.
+Every other output is dropped, so the committed notebooks hold no images and
+no numbers that nobody checks. A checked cell must print plain text; one that
+shows a figure or rich output is refused, since nbval would have to compare it.
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import nbformat
+from nbclient import NotebookClient
+
+MARK = "NBVAL_CHECK_OUTPUT"
+
+
+def store_outputs(path: Path) -> None:
+    notebook = nbformat.read(path, as_version=4)
+    NotebookClient(notebook, timeout=600, kernel_name="python3", resources={"metadata": {"path": str(path.parent)}}).execute()
+    for cell in notebook.cells:
+        cell.metadata.pop("execution", None)
+        if cell.cell_type != "code":
+            continue
+        cell.execution_count = None
+        if MARK not in cell.source:
+            cell.outputs = []
+            continue
+        for output in cell.outputs:
+            output.pop("execution_count", None)
+            if output.output_type != "stream":
+                raise SystemExit(f"{path}: a checked cell must only print text, got {output.output_type}:\n{cell.source}")
+    notebook.metadata.pop("widgets", None)
+    nbformat.write(notebook, path)
+    print(f"stored {path}")
+
+
+if __name__ == "__main__":
+    for name in sys.argv[1:]:
+        store_outputs(Path(name))
