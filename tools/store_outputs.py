@@ -26,12 +26,14 @@ def store_outputs(path: Path) -> None:
     notebook = nbformat.read(path, as_version=4)
     NotebookClient(notebook, timeout=600, kernel_name="python3", resources={"metadata": {"path": str(path.parent)}}).execute()
     for cell in notebook.cells:
+        # nbval refuses stored outputs on a cell without an execution count, so checked
+        # cells keep theirs (deterministic: cells run in order from a fresh kernel).
         cell.metadata.pop("execution", None)
         if cell.cell_type != "code":
             continue
-        cell.execution_count = None
         if MARK not in cell.source:
             cell.outputs = []
+            cell.execution_count = None
             continue
         for output in cell.outputs:
             output.pop("execution_count", None)
