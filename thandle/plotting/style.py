@@ -18,6 +18,8 @@ from __future__ import annotations
 
 from matplotlib.figure import Figure
 
+from .._validation import real_array
+
 __all__ = ["PALETTE", "AXIS_COLORS", "new_figure"]
 
 PALETTE = {
@@ -53,6 +55,12 @@ def new_figure(nrows: int = 1, ncols: int = 1, figsize: tuple[float, float] = (6
     fig : matplotlib.figure.Figure
     axes : Axes or ndarray of Axes
     """
-    fig = Figure(figsize=figsize, layout="constrained")
+    for name, count in (("nrows", nrows), ("ncols", ncols)):
+        if isinstance(count, bool) or not isinstance(count, int) or count < 1:
+            raise ValueError(f"{name} must be a positive integer, got {count!r}")
+    width, height = real_array("figsize", figsize, shape=(2,))
+    if width <= 0 or height <= 0:
+        raise ValueError(f"figsize must be two positive numbers (inches), got {figsize!r}")
+    fig = Figure(figsize=(width, height), layout="constrained")
     axes = fig.subplots(nrows, ncols, subplot_kw=subplot_kw or None)
     return fig, axes
