@@ -22,9 +22,17 @@ $(ASSETS): $(STAMP) tools/fetch_assets.py
 	$(BIN)/python tools/fetch_assets.py vendor
 
 # Strict: a Sphinx warning is an error, a failing cell fails the build. Executed
-# notebooks are cached in _build/.jupyter_cache, so a second run is quick.
+# notebooks are cached in _build/.jupyter_cache, so a second run is quick. The cache
+# knows only the notebooks' code, so it is dropped whenever the package changes.
+PACKAGE_HASH = $(shell cat $$(find thandle -name '*.py' | sort) pyproject.toml | sha1sum | cut -c1-16)
+
 book: $(STAMP) $(ASSETS)
+	@mkdir -p _build
+	@if [ "$$(cat _build/.package-hash 2>/dev/null)" != "$(PACKAGE_HASH)" ]; then \
+	    echo "thandle changed: executing every chapter afresh"; \
+	    rm -rf _build/.jupyter_cache _build/.doctrees _build/jupyter_execute; fi
 	$(BIN)/jupyter-book build --warningiserror --nitpick --keep-going --quiet .
+	@echo "$(PACKAGE_HASH)" > _build/.package-hash
 	@echo "The book: $(CURDIR)/$(HTML)/index.html"
 
 # Unit tests and doctests of thandle, nbval on every chapter (each notebook whole on

@@ -64,3 +64,23 @@ def new_figure(nrows: int = 1, ncols: int = 1, figsize: tuple[float, float] = (6
     fig = Figure(figsize=(width, height), layout="constrained")
     axes = fig.subplots(nrows, ncols, subplot_kw=subplot_kw or None)
     return fig, axes
+
+
+def _display_figures_in_notebooks() -> None:
+    """Let a notebook show a returned Figure as an image.
+
+    IPython registers its PNG formatter for figures only once pyplot is imported, and
+    this package never imports pyplot. In a plain Python session this does nothing.
+    """
+    try:
+        from IPython import get_ipython
+    except ImportError:  # pragma: no cover - IPython comes with matplotlib-inline
+        return
+    shell = get_ipython()
+    if shell is not None and hasattr(shell, "display_formatter"):
+        from IPython.core.pylabtools import select_figure_formats
+
+        select_figure_formats(shell, {"png"}, bbox_inches="tight")
+
+
+_display_figures_in_notebooks()
