@@ -1,7 +1,8 @@
 """`make bench`: run every benchmarks/bench_*.py, print one table, write _build/bench.json.
 
-Each bench module has ``run()`` returning ``{name: {"median_s": ..., "runs_s": [...]}}``
-or, for tables, ``{name: {"table": [row dicts]}}``.
+Each bench module has ``run()`` returning a dict: timings as ``{"median_s": ..., "runs_s": [...]}``
+(medians of several runs) or floats named ``*_s``, tables as lists of row dicts, and
+plain values (which body, how many periods) printed as they are.
 """
 
 from __future__ import annotations
@@ -17,9 +18,33 @@ sys.path.insert(0, str(HERE))
 from timing import ROOT  # noqa: E402
 
 
-def format_value(result: dict) -> str:
-    seconds = result["median_s"]
+def format_seconds(seconds: float) -> str:
     return f"{seconds * 1e3:10.2f} ms" if seconds < 1 else f"{seconds:10.2f} s "
+
+
+def print_table(title: str, rows: list[dict]) -> None:
+    print(f"\n{title}")
+    columns = list(rows[0])
+    widths = [max(len(c), 12) for c in columns]
+    print("  " + "  ".join(f"{c:>{w}s}" for c, w in zip(columns, widths)))
+    for row in rows:
+        cells = [f"{v:>{w}.3g}" if isinstance(v, float) else f"{str(v):>{w}s}" for v, w in zip(row.values(), widths)]
+        print("  " + "  ".join(cells))
+    print()
+
+
+def print_results(group: str, results: dict) -> None:
+    """Timings ({"median_s": ...} or a float named *_s) as rows; lists of dicts as tables."""
+    for name, value in results.items():
+        label = f"{group}: {name}"
+        if isinstance(value, dict) and "median_s" in value:
+            print(f"{label:70s} {format_seconds(value['median_s'])}")
+        elif isinstance(value, list) and value and isinstance(value[0], dict):
+            print_table(label, value)
+        elif isinstance(value, float) and name.endswith("_s"):
+            print(f"{label:70s} {format_seconds(value)}")
+        else:
+            print(f"{label:70s} {value}")
 
 
 def main() -> None:
@@ -29,19 +54,8 @@ def main() -> None:
         print(f"running {script.name} ...", flush=True)
         report[script.stem] = module.run()
     print()
-    print(f"{'benchmark':60s} {'median':>13s}")
     for group, results in report.items():
-        for name, result in results.items():
-            if "table" in result:
-                rows = result["table"]
-                print(f"\n{name}")
-                columns = list(rows[0])
-                print("  " + "  ".join(f"{c:>16s}" for c in columns))
-                for row in rows:
-                    print("  " + "  ".join(f"{v:>16.3g}" if isinstance(v, float) else f"{str(v):>16s}" for v in row.values()))
-                print()
-            else:
-                print(f"{group + ': ' + name:60s} {format_value(result)}")
+        print_results(group, results)
     out = ROOT / "_build" / "bench.json"
     out.parent.mkdir(exist_ok=True)
     out.write_text(json.dumps(report, indent=2))
