@@ -408,10 +408,15 @@ def torque_free_exact(I, omega0, t) -> np.ndarray:
     moments = principal_moments_array("I", I)
     w0 = _omega("omega0", omega0)
     times = _times(t, forward=False)
-    motion = _motion(moments, w0)
+    # Euler's equations are homogeneous: omega(t; s w) = s omega(s t; w). Solving for the
+    # unit-size w0 / s keeps tiny or huge spins clear of underflow and overflow.
+    scale = float(np.max(np.abs(w0)))
+    if scale == 0.0:
+        return np.zeros((times.size, 3))
+    motion = _motion(moments, w0 / scale)
     if motion.constant:
         return np.tile(w0, (times.size, 1))
-    u = motion.u0 + motion.lam * times
+    u = motion.u0 + motion.lam * (scale * times)
     if motion.m == 0.0:  # symmetric body: uniform precession, exact trigonometry
         sn, cn, dn = np.sin(u), np.cos(u), np.ones_like(u)
     else:
@@ -420,7 +425,7 @@ def torque_free_exact(I, omega0, t) -> np.ndarray:
     out[:, motion.p] = motion.amplitude[motion.p] * cn
     out[:, motion.q] = motion.amplitude[motion.q] * sn
     out[:, motion.r] = motion.amplitude[motion.r] * dn
-    return out
+    return scale * out
 
 
 def polhode_period(I, omega0) -> float:

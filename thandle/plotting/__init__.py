@@ -6,5 +6,7 @@ topic each and are re-exported here.
 """
 
 from .style import AXIS_COLORS, PALETTE, new_figure
+from .paths import plot_action_curve, plot_convergence, plot_orbits, plot_path_family, plot_time_series
 
 __all__ = ["AXIS_COLORS", "PALETTE", "new_figure"]
+__all__ += ["plot_path_family", "plot_action_curve", "plot_convergence", "plot_time_series", "plot_orbits"]
