@@ -6,12 +6,23 @@ the axis of the middle moment is not (the intermediate axis theorem).
 
 from __future__ import annotations
 
+import numbers
+from dataclasses import dataclass
+
 import numpy as np
 
-from ._validation import real_number
+from ._validation import positive_length, principal_moments_array, real_array, real_number
 from .bodies import moments_from_ratios
 
-__all__ = ["intermediate_axis_map"]
+# AxisStability (the record axis_stability returns) is importable but, as a result
+# record rather than an entry point, not listed here.
+__all__ = [
+    "intermediate_axis_map",
+    "linearized_matrix",
+    "axis_stability",
+    "classify_axes",
+    "fit_growth_rate",
+]
 
 
 def intermediate_axis_map(a, b, rtol: float = 1e-9) -> np.ndarray:
@@ -43,3 +54,223 @@ def intermediate_axis_map(a, b, rtol: float = 1e-9) -> np.ndarray:
     spread = rtol * ordered[2]
     degenerate = (ordered[1] - ordered[0] <= spread) | (ordered[2] - ordered[1] <= spread)
     return np.where(degenerate, 0, order[1] + 1).astype(int)
+
+
+@dataclass(frozen=True)
+class AxisStability:
+    """Linear stability of steady spin about one principal axis.
+
+    Attributes
+    ----------
+    axis : int
+        1, 2 or 3.
+    kind : str
+        ``"stable"`` (the perturbation oscillates), ``"unstable"`` (it grows
+        exponentially) or ``"degenerate"`` (the axis moment equals another one:
+        the linearization is marginal, lambda^2 = 0).
+    rate : float
+        Angular frequency of the oscillation (stable) or growth rate (unstable)
+        of the perturbation, ``sqrt(|lambda^2|)``, in rad/s (1/s); 0 if degenerate.
+    lambda_squared : float
+        The factor in d^2(omega_i)/dt^2 = lambda^2 omega_i, 1/s^2.
+    """
+
+    axis: int
+    kind: str
+    rate: float
+    lambda_squared: float
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "axis", _axis(self.axis))
+        if self.kind not in ("stable", "unstable", "degenerate"):
+            raise ValueError(f"kind must be 'stable', 'unstable' or 'degenerate', got {self.kind!r}")
+        rate = real_number("rate", self.rate)
+        if rate < 0:
+            raise ValueError(f"rate must be non-negative, got {self.rate!r}")
+        object.__setattr__(self, "rate", rate)
+        object.__setattr__(self, "lambda_squared", real_number("lambda_squared", self.lambda_squared))
+
+
+def _axis(value) -> int:
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Integral):
+        raise TypeError(f"axis must be 1, 2 or 3, got {value!r} ({type(value).__name__})")
+    if value not in (1, 2, 3):
+        raise ValueError(f"axis must be 1, 2 or 3, got {value!r}")
+    return int(value)
+
+
+def _spin(value) -> float:
+    value = real_number("omega0", value)
+    if value == 0:
+        raise ValueError(f"omega0 must be a nonzero spin rate, got {value!r}")
+    return value
+
+
+def linearized_matrix(I, axis: int, omega0: float = 1.0) -> np.ndarray:
+    r"""Matrix of Euler's equations linearized about steady spin :math:`\omega_0\mathbf e_k`.
+
+    Write :math:`\boldsymbol\omega = \omega_0\mathbf e_k + \boldsymbol\delta` in the
+    torque-free equations :math:`\mathbf I\dot{\boldsymbol\omega} = (\mathbf I\boldsymbol\omega)\times\boldsymbol\omega`
+    and keep first order in :math:`\boldsymbol\delta`: :math:`\dot\delta_k = 0`, and the two
+    other components :math:`(\delta_i, \delta_j)`, :math:`i < j`, obey
+    :math:`\frac{d}{dt}(\delta_i, \delta_j) = A\,(\delta_i, \delta_j)`.
+
+    Parameters
+    ----------
+    I : array_like, shape (3,)
+        Principal moments :math:`I_1, I_2, I_3` (any order), kg m^2.
+    axis : int
+        The spin axis k: 1, 2 or 3.
+    omega0 : float, optional
+        Spin rate about that axis, rad/s; nonzero.
+
+    Returns
+    -------
+    ndarray, shape (2, 2)
+        A, in 1/s, with zero diagonal; its eigenvalues are :math:`\pm\lambda` with
+        :math:`\lambda^2 = A_{01} A_{10}`.
+
+    Examples
+    --------
+    >>> linearized_matrix([1.0, 2.0, 3.0], axis=2, omega0=1.0)
+    array([[ 0.        , -1.        ],
+           [-0.33333333,  0.        ]])
+    """
+    moments = principal_moments_array("I", I)
+    k = _axis(axis) - 1
+    omega0 = _spin(omega0)
+    others = [m for m in range(3) if m != k]
+    spin = omega0 * np.eye(3)[k]
+    columns = []
+    for m in others:
+        delta = np.eye(3)[m]
+        # d/d(delta) of I^-1 ((I omega) x omega) at omega = spin
+        columns.append((np.cross(moments * delta, spin) + np.cross(moments * spin, delta)) / moments)
+    jacobian = np.array(columns).T
+    return jacobian[others, :] + 0.0
+
+
+def axis_stability(I, axis: int, omega0: float = 1.0, rtol: float = 1e-9) -> AxisStability:
+    r"""Linear stability of spin :math:`\omega_0` about principal axis k.
+
+    Each of the other two components obeys :math:`\ddot\omega_i = \lambda^2\omega_i` with
+
+    .. math::
+
+        \lambda^2 = \omega_0^2\,\frac{(I_k - I_i)(I_j - I_k)}{I_i I_j},
+
+    negative (oscillation at :math:`\sqrt{-\lambda^2}`) when :math:`I_k` is the
+    largest or the smallest moment, positive (growth at :math:`e^{\lambda t}`)
+    when it is the middle one.
+
+    Parameters
+    ----------
+    I : array_like, shape (3,)
+        Principal moments (any order), kg m^2.
+    axis : int
+        The spin axis k: 1, 2 or 3.
+    omega0 : float, optional
+        Spin rate, rad/s; nonzero (its sign does not matter).
+    rtol : float, optional
+        :math:`I_k` closer than ``rtol`` times the largest moment to another moment
+        counts as equal ("degenerate").
+
+    Returns
+    -------
+    AxisStability
+
+    Examples
+    --------
+    >>> s = axis_stability([1.0, 2.0, 3.0], axis=2, omega0=3.0)
+    >>> s.kind, round(s.rate, 12)      # 3 sqrt((2-1)(3-2)/(1*3))
+    ('unstable', 1.732050807569)
+    >>> axis_stability([1.0, 2.0, 3.0], axis=3).kind
+    'stable'
+    >>> axis_stability([1.0, 2.0, 2.0], axis=2).kind
+    'degenerate'
+    """
+    moments = principal_moments_array("I", I)
+    k = _axis(axis)
+    omega0 = _spin(omega0)
+    rtol = real_number("rtol", rtol)
+    if rtol < 0:
+        raise ValueError(f"rtol must be non-negative, got {rtol!r}")
+    i, j = (m for m in range(3) if m != k - 1)
+    Ik, Ii, Ij = moments[k - 1], moments[i], moments[j]
+    lambda_squared = omega0**2 * (Ik - Ii) * (Ij - Ik) / (Ii * Ij)
+    spread = rtol * moments.max()
+    if abs(Ik - Ii) <= spread or abs(Ik - Ij) <= spread:
+        return AxisStability(k, "degenerate", 0.0, 0.0)
+    kind = "unstable" if lambda_squared > 0 else "stable"
+    return AxisStability(k, kind, float(np.sqrt(abs(lambda_squared))), float(lambda_squared))
+
+
+def classify_axes(I, omega0: float = 1.0, rtol: float = 1e-9) -> tuple[AxisStability, AxisStability, AxisStability]:
+    """:func:`axis_stability` of all three principal axes.
+
+    Parameters
+    ----------
+    I : array_like, shape (3,)
+        Principal moments (any order), kg m^2.
+    omega0 : float, optional
+        Spin rate, rad/s; nonzero.
+    rtol : float, optional
+        Tolerance for equal moments.
+
+    Returns
+    -------
+    tuple of three AxisStability
+        For axes 1, 2, 3.
+
+    Examples
+    --------
+    >>> [s.kind for s in classify_axes([62.98, 49.37, 24.61])]   # the T-handle (1, 3, 1, 4)
+    ['stable', 'unstable', 'stable']
+    """
+    return tuple(axis_stability(I, k, omega0, rtol) for k in (1, 2, 3))
+
+
+def fit_growth_rate(t, x, lower: float, upper: float) -> float:
+    r"""Exponential rate of :math:`|x(t)|`, fitted by least squares to :math:`\log|x|` against t.
+
+    Only the samples of the first stretch where ``lower <= |x| <= upper`` are used:
+    above ``lower`` any decaying part has died out, below ``upper`` the motion is
+    still linear.
+
+    Parameters
+    ----------
+    t : array_like, shape (n,)
+        Times, s, increasing.
+    x : array_like, shape (n,)
+        A perturbation component, for example :math:`\omega_1(t)`.
+    lower, upper : float
+        Window on :math:`|x|`, same units as x; ``0 < lower < upper``.
+
+    Returns
+    -------
+    float
+        The fitted rate, 1/s.
+
+    Examples
+    --------
+    >>> t = np.linspace(0, 10, 101)
+    >>> round(fit_growth_rate(t, 1e-6 * np.exp(0.7 * t), 1e-5, 1e-3), 12)
+    0.7
+    """
+    t = real_array("t", t, shape=(None,))
+    x = real_array("x", x, shape=(len(t),))
+    lower = positive_length("lower", lower)
+    upper = positive_length("upper", upper)
+    if not lower < upper:
+        raise ValueError(f"upper must exceed lower = {lower!r}, got {upper!r}")
+    if np.any(np.diff(t) <= 0):
+        raise ValueError(f"t must be strictly increasing, got {t!r}")
+    inside = (np.abs(x) >= lower) & (np.abs(x) <= upper)
+    if not inside.any():
+        raise ValueError(f"x never lies between lower = {lower!r} and upper = {upper!r}")
+    start = int(np.argmax(inside))
+    stop = start + int(np.argmin(inside[start:])) if not inside[start:].all() else len(t)
+    if stop - start < 3:
+        raise ValueError(f"x lies between lower and upper at only {stop - start} samples; need at least 3")
+    slope, _ = np.polyfit(t[start:stop], np.log(np.abs(x[start:stop])), 1)
+    return float(slope)

@@ -7,6 +7,8 @@ topic each and are re-exported here.
 
 from .style import AXIS_COLORS, PALETTE, new_figure
 from .paths import plot_action_curve, plot_convergence, plot_orbits, plot_path_family, plot_time_series
+from .polhodes import plot_invariant_drift, plot_momentum_and_velocity, plot_omega_components, plot_perturbation_growth, plot_polhodes, plot_sphere_meets_ellipsoid
 
 __all__ = ["AXIS_COLORS", "PALETTE", "new_figure"]
 __all__ += ["plot_path_family", "plot_action_curve", "plot_convergence", "plot_time_series", "plot_orbits"]
+__all__ += ["plot_polhodes", "plot_sphere_meets_ellipsoid", "plot_omega_components", "plot_invariant_drift", "plot_momentum_and_velocity", "plot_perturbation_growth"]
