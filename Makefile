@@ -8,7 +8,7 @@ ASSETS := vendor/.fetched
 HTML   := _build/html
 JOBS   ?= 2
 
-.PHONY: book test lab explorer bench clean venv
+.PHONY: book test lab explorer bench binder-check clean venv
 
 venv: $(STAMP)
 
@@ -42,11 +42,19 @@ test: book
 	    --doctest-modules --nbval-lax --nbval-sanitize-with tests/sanitize.cfg \
 	    thandle tests chapters
 
+# Jupyter refuses to run as root (containers, CI) unless told it may.
+ALLOW_ROOT := $(if $(filter 0,$(shell id -u)),--allow-root)
+
 lab: $(STAMP)
-	$(BIN)/jupyter lab --ip=127.0.0.1 --notebook-dir=chapters
+	$(BIN)/jupyter lab --ip=127.0.0.1 --notebook-dir=chapters $(ALLOW_ROOT)
 
 explorer: $(STAMP)
 	$(BIN)/python tools/serve_explorer.py
+
+# What Binder does, here: a fresh venv from binder/ alone executes every chapter.
+# (CI also runs it inside `make test`, via THANDLE_BINDER_CHECK=1.)
+binder-check:
+	$(PYTHON) tools/check_binder.py
 
 bench: $(STAMP) $(ASSETS)
 	$(BIN)/python benchmarks/run_all.py

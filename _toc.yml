@@ -12,3 +12,14 @@ parts:
       - file: chapters/06-rigid-bodies
       - file: chapters/07-euler-equations
       - file: chapters/08-polhodes-stability
+  - caption: The T-handle
+    chapters:
+      - file: chapters/09-thandle-inertia
+      - file: chapters/10-thandle-geometry
+      - file: chapters/11-thandle-flip
+      - file: chapters/12-explorer
+  - caption: Appendices
+    chapters:
+      - file: chapters/appendix-errata
+      - file: chapters/appendix-glossary
+      - file: chapters/appendix-references

@@ -63,3 +63,17 @@ def test_internal_links_and_anchors_resolve(built_html):
 )
 def test_is_external_tells_local_from_remote(url, external):
     assert is_external(url) is external
+
+
+def test_no_page_shows_a_control_that_needs_a_kernel(built_html):
+    """A live ipywidgets view in the static book would be a dead control: its slider moves
+    and nothing happens. Chapters hide their explorer's output (cell tag remove-output), and
+    pages without a widget view do not load the widget manager either."""
+    dead = []
+    for page in html_pages(built_html):
+        text = page.read_text(encoding="utf-8")
+        if "application/vnd.jupyter.widget-view+json" in text:
+            dead.append(f"{page.relative_to(built_html)}: embeds a widget view")
+        elif "embed-amd.js" in text or "application/vnd.jupyter.widget-state+json" in text:
+            dead.append(f"{page.relative_to(built_html)}: loads the widget manager for no view")
+    assert not dead, "\n".join(dead)

@@ -128,3 +128,144 @@ def principal_moments_array(name: str, value: Any) -> np.ndarray:
             f"{name} must satisfy the triangle inequalities I_i + I_j >= I_k of a rigid body, got {value!r}"
         )
     return moments
+
+
+def nonzero_number(name: str, value: Any) -> float:
+    """A finite, nonzero real number (a spin rate, a scale).
+
+    Examples
+    --------
+    >>> nonzero_number("spin", -2)
+    -2.0
+    """
+    number = real_number(name, value)
+    if number == 0:
+        raise ValueError(f"{name} must be nonzero, got {value!r}")
+    return number
+
+
+def nonzero_vector3(name: str, value: Any) -> np.ndarray:
+    """A finite 3-vector that is not zero (an initial angular velocity).
+
+    Examples
+    --------
+    >>> nonzero_vector3("omega0", [0, 0, 0])
+    Traceback (most recent call last):
+    ...
+    ValueError: omega0 must not be the zero vector, got [0, 0, 0]
+    """
+    vector = real_array(name, value, shape=(3,))
+    if not np.any(vector):
+        raise ValueError(f"{name} must not be the zero vector, got {value!r}")
+    return vector
+
+
+def fraction(name: str, value: Any) -> float:
+    """A number strictly between 0 and 1 (a relative perturbation).
+
+    Examples
+    --------
+    >>> fraction("epsilon", 1e-3)
+    0.001
+    """
+    number = real_number(name, value)
+    if not 0 < number < 1:
+        raise ValueError(f"{name} must lie strictly between 0 and 1, got {value!r}")
+    return number
+
+
+def body_axis(name: str, value: Any) -> int:
+    """One of the body axes 1, 2, 3.
+
+    Examples
+    --------
+    >>> body_axis("axis", 2)
+    2
+    >>> body_axis("axis", 4)
+    Traceback (most recent call last):
+    ...
+    ValueError: axis must be 1, 2 or 3, got 4
+    """
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Integral):
+        raise TypeError(f"{name} must be 1, 2 or 3, got {value!r} ({type(value).__name__})")
+    if value not in (1, 2, 3):
+        raise ValueError(f"{name} must be 1, 2 or 3, got {value!r}")
+    return int(value)
+
+
+def count(name: str, value: Any, minimum: int = 1) -> int:
+    """An integer of at least ``minimum`` (points on a curve, frames of an animation).
+
+    Examples
+    --------
+    >>> count("n", 2.5)
+    Traceback (most recent call last):
+    ...
+    TypeError: n must be an integer, got 2.5 (float)
+    """
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Integral):
+        raise TypeError(f"{name} must be an integer, got {value!r} ({type(value).__name__})")
+    if value < minimum:
+        raise ValueError(f"{name} must be at least {minimum}, got {value!r}")
+    return int(value)
+
+
+def flag(name: str, value: Any) -> bool:
+    """True or False, and nothing that merely converts to one.
+
+    Examples
+    --------
+    >>> flag("labels", 1)
+    Traceback (most recent call last):
+    ...
+    TypeError: labels must be True or False, got 1
+    """
+    if not isinstance(value, (bool, np.bool_)):
+        raise TypeError(f"{name} must be True or False, got {value!r}")
+    return bool(value)
+
+
+def text(name: str, value: Any, allow_none: bool = False) -> str | None:
+    """A non-empty string (a title, a label), or None where that is allowed.
+
+    Examples
+    --------
+    >>> text("title", None, allow_none=True) is None
+    True
+    """
+    if value is None and allow_none:
+        return None
+    if not isinstance(value, str) or not value.strip():
+        raise TypeError(f"{name} must be a non-empty string, got {value!r}")
+    return value
+
+
+def figure_size(name: str, value: Any) -> tuple[float, float]:
+    """Width and height of a figure, two positive numbers (inches).
+
+    Examples
+    --------
+    >>> figure_size("figsize", (6, 4))
+    (6.0, 4.0)
+    """
+    size = real_array(name, value, shape=(2,))
+    if np.any(size <= 0):
+        raise ValueError(f"{name} must be two positive numbers (inches), got {value!r}")
+    return float(size[0]), float(size[1])
+
+
+def handle_instance(name: str, value: Any):
+    """A :class:`thandle.THandle`.
+
+    Examples
+    --------
+    >>> handle_instance("handle", 3)
+    Traceback (most recent call last):
+    ...
+    TypeError: handle must be a thandle.THandle, got 3
+    """
+    from .bodies import THandle  # bodies imports this module
+
+    if not isinstance(value, THandle):
+        raise TypeError(f"{name} must be a thandle.THandle, got {value!r}")
+    return value

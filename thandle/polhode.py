@@ -29,11 +29,10 @@ Examples
 
 from __future__ import annotations
 
-import numbers
 
 import numpy as np
 
-from ._validation import positive_length, principal_moments_array, real_number
+from ._validation import count, positive_length, principal_moments_array
 
 __all__ = [
     "fixed_points",
@@ -47,15 +46,6 @@ __all__ = [
 
 #: Relative tolerance below which |J|^2 counts as equal to 2 T I_k.
 _RTOL = 1e-12
-
-
-def _point_count(name: str, value, minimum: int = 2) -> int:
-    """``value`` as an int of at least ``minimum``, or raise naming ``name``."""
-    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Integral):
-        raise TypeError(f"{name} must be an integer, got {value!r} ({type(value).__name__})")
-    if value < minimum:
-        raise ValueError(f"{name} must be at least {minimum}, got {value!r}")
-    return int(value)
 
 
 def _setup(I, T):
@@ -219,7 +209,7 @@ def polhode(I, T, J, n: int = 200) -> np.ndarray:
     """
     moments, energy, order = _setup(I, T)
     J = _check_J(J, moments, energy, order)
-    n = _point_count("n", n)
+    n = count("n", n, minimum=2)
     regime = _regime(J**2, moments, energy, order)
     if regime == 0:
         raise ValueError(f"J = {J!r} is on the separatrix J^2 = 2 T I_mid; use separatrices()")
@@ -274,7 +264,7 @@ def separatrices(I, T, n: int = 200) -> np.ndarray:
            [0., 2., 0.]])
     """
     moments, energy, order = _setup(I, T)
-    n = _point_count("n", n)
+    n = count("n", n, minimum=2)
     a, m, c = order
     if moments[c] - moments[a] <= _RTOL * moments[c]:
         raise ValueError(f"I has three equal moments, so every axis is principal and there is no separatrix, got {I!r}")
@@ -328,8 +318,8 @@ def polhode_family(I, T, per_regime: int = 4, n: int = 200):
     (2, 2, 10, 3)
     """
     moments, energy, order = _setup(I, T)
-    per_regime = _point_count("per_regime", per_regime, minimum=1)
-    n = _point_count("n", n)
+    per_regime = count("per_regime", per_regime, minimum=1)
+    n = count("n", n, minimum=2)
     low, mid, high = 2 * energy * moments[order]
     fractions = np.arange(1, per_regime + 1) / (per_regime + 1)
     squares = [lo + (hi - lo) * fractions for lo, hi in ((low, mid), (mid, high)) if hi - lo > _RTOL * high]
@@ -362,7 +352,7 @@ def energy_ellipsoid_surface(I, T, n: int = 40):
     True
     """
     moments, energy, _ = _setup(I, T)
-    n = _point_count("n", n)
+    n = count("n", n, minimum=2)
     semi = np.sqrt(2 * energy * moments)
     polar, azimuth = np.meshgrid(np.linspace(0, np.pi, n), np.linspace(0, 2 * np.pi, n), indexing="ij")
     X = semi[0] * np.sin(polar) * np.cos(azimuth)

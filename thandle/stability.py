@@ -6,12 +6,11 @@ the axis of the middle moment is not (the intermediate axis theorem).
 
 from __future__ import annotations
 
-import numbers
 from dataclasses import dataclass
 
 import numpy as np
 
-from ._validation import positive_length, principal_moments_array, real_array, real_number
+from ._validation import body_axis, nonzero_number, positive_length, principal_moments_array, real_array, real_number
 from .bodies import moments_from_ratios
 
 # AxisStability (the record axis_stability returns) is importable but, as a result
@@ -81,7 +80,7 @@ class AxisStability:
     lambda_squared: float
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "axis", _axis(self.axis))
+        object.__setattr__(self, "axis", body_axis("axis", self.axis))
         if self.kind not in ("stable", "unstable", "degenerate"):
             raise ValueError(f"kind must be 'stable', 'unstable' or 'degenerate', got {self.kind!r}")
         rate = real_number("rate", self.rate)
@@ -89,21 +88,6 @@ class AxisStability:
             raise ValueError(f"rate must be non-negative, got {self.rate!r}")
         object.__setattr__(self, "rate", rate)
         object.__setattr__(self, "lambda_squared", real_number("lambda_squared", self.lambda_squared))
-
-
-def _axis(value) -> int:
-    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Integral):
-        raise TypeError(f"axis must be 1, 2 or 3, got {value!r} ({type(value).__name__})")
-    if value not in (1, 2, 3):
-        raise ValueError(f"axis must be 1, 2 or 3, got {value!r}")
-    return int(value)
-
-
-def _spin(value) -> float:
-    value = real_number("omega0", value)
-    if value == 0:
-        raise ValueError(f"omega0 must be a nonzero spin rate, got {value!r}")
-    return value
 
 
 def linearized_matrix(I, axis: int, omega0: float = 1.0) -> np.ndarray:
@@ -137,8 +121,8 @@ def linearized_matrix(I, axis: int, omega0: float = 1.0) -> np.ndarray:
            [-0.33333333,  0.        ]])
     """
     moments = principal_moments_array("I", I)
-    k = _axis(axis) - 1
-    omega0 = _spin(omega0)
+    k = body_axis("axis", axis) - 1
+    omega0 = nonzero_number("omega0", omega0)
     others = [m for m in range(3) if m != k]
     spin = omega0 * np.eye(3)[k]
     columns = []
@@ -190,8 +174,8 @@ def axis_stability(I, axis: int, omega0: float = 1.0, rtol: float = 1e-9) -> Axi
     'degenerate'
     """
     moments = principal_moments_array("I", I)
-    k = _axis(axis)
-    omega0 = _spin(omega0)
+    k = body_axis("axis", axis)
+    omega0 = nonzero_number("omega0", omega0)
     rtol = real_number("rtol", rtol)
     if rtol < 0:
         raise ValueError(f"rtol must be non-negative, got {rtol!r}")

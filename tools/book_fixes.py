@@ -5,6 +5,10 @@
   declared"; the duplicate is dropped from every page.
 - pydata-sphinx-theme logs "Got invalid theme mode" on every page unless a default
   colour mode is set; the book uses the reader's system preference ("auto").
+- A chapter that builds a live ipywidgets explorer hides its output in the static page
+  (cell tag ``remove-output``: a slider without a kernel would be a dead control), but
+  myst-nb still embeds the widget state and the widget manager. On a page that shows
+  no widget view they do nothing except fetch the manager's fonts, so they are dropped.
 """
 
 from __future__ import annotations
@@ -24,8 +28,20 @@ def _fix_page(app, pagename, templatename, context, doctree) -> None:
             seen.add(key)
             unique.append(script)
     scripts[:] = unique
+    if WIDGET_VIEW not in context.get("body", ""):
+        scripts[:] = [s for s in scripts if not _is_widget_script(s)]
+
+
+WIDGET_VIEW = "application/vnd.jupyter.widget-view+json"
+WIDGET_FILES = ("require.js", "embed-amd.js")
+
+
+def _is_widget_script(script) -> bool:
+    filename = (script.filename or "").rsplit("/", 1)[-1]
+    return filename in WIDGET_FILES or script.attributes.get("type") == "application/vnd.jupyter.widget-state+json"
 
 
 def setup(app):
-    app.connect("html-page-context", _fix_page)
+    # After myst-nb's own html-page-context handler, which adds the per-page scripts.
+    app.connect("html-page-context", _fix_page, priority=900)
     return {"parallel_read_safe": True, "parallel_write_safe": True}

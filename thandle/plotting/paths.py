@@ -24,6 +24,7 @@ from .style import PALETTE, new_figure
 __all__ = ["plot_path_family", "plot_action_curve", "plot_convergence", "plot_time_series", "plot_orbits"]
 
 _CYCLE = [PALETTE[k] for k in ("blue", "vermillion", "green", "orange", "purple", "sky", "black")]
+_STYLES = ("-", "--", ":", "-.")
 
 
 def _check_label(name, value) -> str:
@@ -72,8 +73,24 @@ def plot_path_family(t, true_path, family, epsilons, ylabel="q (m)"):
     return fig
 
 
-def plot_action_curve(epsilons, actions, ylabel="S (J s)"):
-    """S(eps) against eps, with the value at eps = 0 marked.
+def plot_action_curve(epsilons, actions, ylabel="S (J s)", xlabel="$\\varepsilon$"):
+    r"""S(eps) against eps along one or several families of varied paths, the true path (eps = 0) marked.
+
+    Parameters
+    ----------
+    epsilons : array_like, shape (n,)
+        Amplitudes of the variation, at least two; the true path is the one nearest 0.
+    actions : array_like, shape (n,), or dict of str -> array_like, shape (n,)
+        The action along one family, or several families by label (drawn solid,
+        dashed, dotted, ... in the book's palette, with a legend).
+    ylabel : str, optional
+        Label of the vertical axis, with units.
+    xlabel : str, optional
+        Label of the horizontal axis.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
 
     Examples
     --------
@@ -81,18 +98,39 @@ def plot_action_curve(epsilons, actions, ylabel="S (J s)"):
     >>> e = np.linspace(-1, 1, 5)
     >>> fig = plot_action_curve(e, e**2)
     >>> fig.axes[0].get_xlabel()
-    '$\\\\varepsilon$'
+    '$\\varepsilon$'
+    >>> fig = plot_action_curve(e, {"lowest mode": -e**2, "second mode": e**2})
+    >>> len(fig.axes[0].lines)   # two curves and the true path
+    3
+    >>> plot_action_curve([0, 1], {"a": [0]})
+    Traceback (most recent call last):
+    ...
+    ValueError: actions['a'] must have shape (2,), got shape (1,): [0]
     """
     epsilons = real_array("epsilons", epsilons, shape=(None,))
-    actions = real_array("actions", actions, shape=(epsilons.size,))
+    if epsilons.size < 2:
+        raise ValueError(f"epsilons must hold at least two amplitudes, got {epsilons!r}")
+    if isinstance(actions, Mapping):
+        if not actions:
+            raise ValueError(f"actions must hold at least one curve, got {actions!r}")
+        curves = {}
+        for label, values in actions.items():
+            label = _check_label("actions label", label)
+            curves[label] = real_array(f"actions[{label!r}]", values, shape=(epsilons.size,))
+    else:
+        curves = {None: real_array("actions", actions, shape=(epsilons.size,))}
     ylabel = _check_label("ylabel", ylabel)
+    xlabel = _check_label("xlabel", xlabel)
     fig, ax = new_figure()
-    ax.plot(epsilons, actions, color=PALETTE["blue"], lw=2)
+    for i, (label, values) in enumerate(curves.items()):
+        ax.plot(epsilons, values, color=_CYCLE[i % len(_CYCLE)], lw=2, ls=_STYLES[i % len(_STYLES)], label=label)
     zero = np.argmin(np.abs(epsilons))
-    ax.plot(epsilons[zero], actions[zero], "o", color=PALETTE["vermillion"], label="true path")
-    ax.set_xlabel("$\\varepsilon$")
+    first = next(iter(curves.values()))
+    ax.plot(epsilons[zero], first[zero], "o", color=PALETTE["black"] if len(curves) > 1 else PALETTE["vermillion"],
+            label="true path")
+    ax.set_xlabel(xlabel)
     ax.set_ylabel(ylabel)
-    ax.legend()
+    ax.legend(**({} if len(curves) == 1 else {"frameon": False}))
     return fig
 
 

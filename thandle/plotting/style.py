@@ -18,7 +18,7 @@ from __future__ import annotations
 
 from matplotlib.figure import Figure
 
-from .._validation import real_array
+from .._validation import count, figure_size
 
 __all__ = ["PALETTE", "AXIS_COLORS", "new_figure"]
 
@@ -55,14 +55,8 @@ def new_figure(nrows: int = 1, ncols: int = 1, figsize: tuple[float, float] = (6
     fig : matplotlib.figure.Figure
     axes : Axes or ndarray of Axes
     """
-    for name, count in (("nrows", nrows), ("ncols", ncols)):
-        if isinstance(count, bool) or not isinstance(count, int) or count < 1:
-            raise ValueError(f"{name} must be a positive integer, got {count!r}")
-    width, height = real_array("figsize", figsize, shape=(2,))
-    if width <= 0 or height <= 0:
-        raise ValueError(f"figsize must be two positive numbers (inches), got {figsize!r}")
-    fig = Figure(figsize=(width, height), layout="constrained")
-    axes = fig.subplots(nrows, ncols, subplot_kw=subplot_kw or None)
+    fig = Figure(figsize=figure_size("figsize", figsize), layout="constrained")
+    axes = fig.subplots(count("nrows", nrows), count("ncols", ncols), subplot_kw=subplot_kw or None)
     return fig, axes
 
 

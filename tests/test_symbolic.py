@@ -1,0 +1,276 @@
+"""Tests of thandle.symbolic: direct integration against the source's closed forms and the numerics."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+import sympy as sp
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from scipy.optimize import brentq
+
+from thandle import THandle
+from thandle import symbolic as sym
+from thandle.errata import ERRATA, find
+
+S = sym.symbols()
+FORMS = sym.source_closed_forms()
+
+
+def is_zero(expr) -> bool:
+    return sp.simplify(expr) == 0
+
+
+# --- exact identities with the source's closed forms --------------------------------------------
+
+def test_volume_is_4_1_4():
+    assert is_zero(sym.volume() - FORMS["4.1.4"])
+
+
+def test_center_of_mass_is_4_1_5_to_4_1_7():
+    com = sym.center_of_mass()
+    assert com[0] == 0 and com[1] == 0
+    assert is_zero(com[2] - FORMS["4.1.7"])
+
+
+@pytest.mark.parametrize("index, label", [(0, "4.1.9"), (1, "4.1.10"), (2, "4.1.11")])
+def test_diagonal_is_source_closed_form(index, label):
+    assert is_zero(sym.inertia_tensor()[index, index] - FORMS[label])
+
+
+@pytest.mark.parametrize("j, k", [(j, k) for j in range(3) for k in range(3) if j != k])
+def test_off_diagonal_components_vanish_exactly(j, k):
+    assert sym.inertia_tensor()[j, k] == 0
+    # each cylinder's integral vanishes on its own, before C3 is substituted
+    stem, bar = sym.component_integrals()[f"I{j + 1}{k + 1}"]
+    assert stem == 0 and bar == 0
+
+
+def test_tensor_is_symmetric_and_has_nine_integrals():
+    table = sym.integrand_table()
+    assert all(f"I{j}{k}" in table for j in (1, 2, 3) for k in (1, 2, 3))
+    assert sym.inertia_tensor() == sym.inertia_tensor().T
+
+
+def test_integrals_are_unevaluated_and_use_the_appendix_limits():
+    stem, bar = sym.integrand_table()["CM3"]
+    assert isinstance(stem, sp.Integral) and isinstance(bar, sp.Integral)
+    assert stem.limits[0] == (S.z, 0, S.H1)
+    assert bar.limits[0] == (S.y, -S.H2 / 2, S.H2 / 2)
+    stem_i, _ = sym.integrand_table()["I22"]
+    assert stem_i.limits[0] == (S.z, -S.C3, S.H1 - S.C3)
+
+
+@pytest.mark.parametrize("index, label", [(0, "4.2.2"), (1, "4.2.3"), (2, "4.2.4")])
+def test_equal_radii_reduction(index, label):
+    assert is_zero(sym.reduced_moments()[index] - FORMS[label])
+
+
+@pytest.mark.parametrize("index, label", [(0, "4.2.5"), (1, "4.2.6"), (2, "4.2.7")])
+def test_ratio_forms_with_pi_R5(index, label):
+    reduced = sym.reduced_moments()[index].subs({S.H1: S.a * S.R, S.H2: S.b * S.R})
+    assert is_zero(reduced - FORMS[label])
+
+
+@pytest.mark.parametrize("index, label", [(0, "4.2.8"), (1, "4.2.9"), (2, "4.2.10")])
+def test_ratio_reduction(index, label):
+    assert is_zero(sym.ratio_moments()[index] - FORMS[label])
+
+
+def test_i1_minus_i2_depends_on_b_only():
+    I1, I2, _ = sym.ratio_moments()
+    assert is_zero(I1 - I2 - S.b * (S.b**2 - 3))
+
+
+def test_stem_integrals_match_the_textbook_cylinder():
+    """A solid cylinder about its own centre: m R^2/2 axially, m (3R^2 + H^2)/12 across."""
+    ints = sym.component_integrals()
+    mass = sp.pi * S.R1**2 * S.H1
+    middle = {S.C3: S.H1 / 2}
+    assert is_zero(ints["I33"][0].subs(middle) - mass * S.R1**2 / 2)
+    for name in ("I11", "I22"):
+        assert is_zero(ints[name][0].subs(middle) - mass * (3 * S.R1**2 + S.H1**2) / 12)
+
+
+# --- symbolic at numbers equals the composite-body numerics --------------------------------------
+
+@pytest.mark.parametrize("dims", [(1, 3, 1, 4, 1.0), (0.3, 5.0, 0.7, 2.2, 1.0), (2.0, 0.4, 0.1, 9.0, 7.8)])
+def test_symbolic_at_numbers_equals_thandle(dims):
+    handle = THandle(*dims)
+    np.testing.assert_allclose(sym.evaluate_at(sym.volume(), handle), handle.mass, rtol=1e-12)
+    np.testing.assert_allclose(sym.evaluate_at(sym.center_of_mass(), handle), handle.center_of_mass,
+                               rtol=1e-12, atol=1e-14)
+    np.testing.assert_allclose(sym.evaluate_at(sym.inertia_tensor(), handle), handle.inertia_tensor(),
+                               rtol=1e-12, atol=1e-12 * handle.principal_moments().max())
+
+
+_FORM_FUNCTIONS = {
+    label: sp.lambdify((S.R1, S.H1, S.R2, S.H2), FORMS[label], "math") for label in ("4.1.4", "4.1.7", "4.1.9", "4.1.10", "4.1.11")
+}
+_RATIO_FUNCTIONS = [sp.lambdify((S.a, S.b), FORMS[label], "math") for label in ("4.2.8", "4.2.9", "4.2.10")]
+lengths = st.floats(min_value=0.05, max_value=20.0, allow_nan=False, allow_infinity=False)
+
+
+@settings(max_examples=300, deadline=None)
+@given(lengths, lengths, lengths, lengths)
+def test_closed_forms_agree_with_thandle_numerics(R1, H1, R2, H2):
+    handle = THandle(R1, H1, R2, H2)
+    f = _FORM_FUNCTIONS
+    assert math.isclose(f["4.1.4"](R1, H1, R2, H2), handle.volume, rel_tol=1e-12)
+    assert math.isclose(f["4.1.7"](R1, H1, R2, H2), handle.center_of_mass[2], rel_tol=1e-12)
+    closed = [f[label](R1, H1, R2, H2) for label in ("4.1.9", "4.1.10", "4.1.11")]
+    np.testing.assert_allclose(closed, handle.principal_moments(), rtol=1e-11)
+
+
+@settings(max_examples=200, deadline=None)
+@given(lengths, lengths, st.floats(min_value=0.1, max_value=5.0))
+def test_ratio_forms_agree_with_thandle_numerics(a, b, R):
+    handle = THandle.from_ratios(a, b, R=R)
+    unit = math.pi * R**5 / 12
+    reduced = [function(a, b) * unit for function in _RATIO_FUNCTIONS]
+    np.testing.assert_allclose(reduced, handle.principal_moments(), rtol=1e-11)
+
+
+# --- boundaries of the intermediate-axis regions -------------------------------------------------
+
+def test_boundary_polynomials_have_the_sign_of_the_differences():
+    conditions = {name: sp.lambdify((S.a, S.b), p) for name, p in sym.equal_moment_conditions().items()}
+    rng = np.random.default_rng(5)
+    for a, b in rng.uniform(0.01, 12, size=(200, 2)):
+        I1, I2, I3 = THandle.from_ratios(a, b).principal_moments()
+        for name, difference in (("I1-I2", I1 - I2), ("I1-I3", I1 - I3), ("I2-I3", I2 - I3)):
+            assert np.sign(conditions[name](a, b)) == np.sign(difference)
+
+
+def test_explicit_boundaries_are_where_moments_are_equal():
+    curves = sym.boundary_curves()
+    assert curves["I1=I2"] == sp.sqrt(3)
+    I = THandle.from_ratios(4.0, math.sqrt(3)).principal_moments()
+    assert math.isclose(I[0], I[1], rel_tol=1e-13)
+    arc = sp.lambdify(S.a, curves["I1=I3"])
+    for a in (0.2, 0.7, 1.2, 1.6):
+        I = THandle.from_ratios(a, arc(a)).principal_moments()
+        assert math.isclose(I[0], I[2], rel_tol=1e-12)
+    # the arc ends at a = sqrt(3): no I1 = I3 boundary beyond it
+    assert sp.simplify(curves["I1=I3"].subs(S.a, sp.sqrt(3))) == 0
+    assert all(arc(a) < 0 for a in (1.8, 3.0, 10.0))
+
+
+def test_i2_i3_boundary_is_asymptotically_the_stated_line():
+    asymptote = sym.boundary_asymptote()
+    roots = np.roots([1, 1, 0, -4, -1])  # c^4 + c^3 - 4c - 1 = 0, from the quartic terms by hand
+    positive = [r.real for r in roots if abs(r.imag) < 1e-12 and r.real > 0]
+    assert len(positive) == 1
+    c, d = float(asymptote["slope"]), float(asymptote["intercept"])
+    assert math.isclose(c, positive[0], rel_tol=1e-12)
+    p23 = sp.lambdify((S.a, S.b), sym.equal_moment_conditions()["I2-I3"])
+    gaps = []
+    for a in (1e2, 1e3, 1e4):
+        b = brentq(lambda b: p23(a, b) / a**4, 0.5 * a, 3 * a, xtol=1e-14 * a)
+        gaps.append(abs(b - (c * a + d)))
+    assert gaps[2] < gaps[1] < gaps[0] < 0.05  # the gap shrinks like 1/a
+
+
+# --- the slips of the appendix -------------------------------------------------------------------
+# The slips are listed once, in thandle.errata; slip_check computes the ones with integrals.
+
+def test_slip_checks_are_keyed_by_errata_keys():
+    keys = [e.key for e in ERRATA]
+    assert len(set(sym.SLIP_CHECK_KEYS)) == len(sym.SLIP_CHECK_KEYS)
+    assert set(sym.SLIP_CHECK_KEYS) <= set(keys)
+    # every erratum of the appendix integrals (section 5.1) has a computed check
+    assert {k for k in keys if k.startswith("5.1-")} <= set(sym.SLIP_CHECK_KEYS)
+    for key in sym.SLIP_CHECK_KEYS:
+        assert sym.slip_check(key)["erratum"] is find(key)
+
+
+def test_slipped_limits_give_other_values():
+    # independent values: the stem's first moment with z from 1 to H1, by hand
+    stem = sym.slip_check("5.1-cm-x3-limits")["parts"]["stem"]
+    assert is_zero(stem["source_value"] - sp.pi * S.R1**2 * (S.H1**2 - 1) / 2)
+    assert is_zero(stem["correct_value"] - sp.pi * S.R1**2 * S.H1**2 / 2)
+    stem = sym.slip_check("5.1-I13-limits")["parts"]["stem"]
+    assert is_zero(stem["source_value"] + sp.sin(2) / 6)  # -(sin 2)(1/3)(1/2)
+    assert stem["correct_value"] == 0
+    # without the Jacobians: 2 pi R H per cylinder instead of pi R^2 H
+    volume = sym.slip_check("5.1-volume-jacobian")
+    assert is_zero(volume["source_value"] - 2 * sp.pi * (S.R1 * S.H1 + S.R2 * S.H2))
+    assert is_zero(volume["correct_value"] - FORMS["4.1.4"])
+    # a double integral over the stem gives its cross-section, the triple one its volume
+    triple = sym.slip_check("4.1.1-triple-integral")
+    assert is_zero(triple["source_value"] - sp.pi * S.R1**2) and is_zero(triple["correct_value"] - sp.pi * S.R1**2 * S.H1)
+    for key in ("5.1-I11-offset", "5.1-I22-limit", "5.1-cm-x3-limits", "5.1-volume-jacobian", "5.1-I13-limits"):
+        assert not is_zero(sym.slip_check(key)["difference"]), key
+
+
+def test_corrected_values_are_the_source_closed_forms():
+    c3 = sym.center_of_mass()[2]
+    cm3 = sym.slip_check("5.1-cm-x3-limits")["correct_value"]
+    assert is_zero(cm3 / FORMS["4.1.4"] - FORMS["4.1.7"])
+    # I22's stem term plus the crossbar term from the derivation is (4.1.10)
+    i22_stem = sym.slip_check("5.1-I22-limit")["correct_value"]
+    assert is_zero(i22_stem + sym.component_integrals()["I22"][1].subs(S.C3, c3) - FORMS["4.1.10"])
+
+
+def test_harmless_slips_still_describe_the_wrong_solid():
+    for key, part in (("5.1-cm-x1-limits", "stem"), ("5.1-cm-x1-limits", "crossbar"), ("5.1-I12-integrand", "stem"),
+                      ("5.1-I12-integrand", "crossbar"), ("5.1-I23-I34", "stem")):
+        check = sym.slip_check(key)["parts"][part]
+        assert check["difference"] == 0
+        assert not is_zero(check["region_volume_source"] - check["region_volume_correct"]), (key, part)
+    # the region the handle's limits describe is the cylinder itself
+    stem = sym.slip_check("5.1-cm-x1-limits")["parts"]["stem"]
+    assert is_zero(stem["region_volume_correct"] - sp.pi * S.R1**2 * S.H1)
+    assert is_zero(stem["region_volume_source"] - sp.pi * S.R1**2 * (S.H1 - 1))
+
+
+def test_i23_crossbar_term_is_missing_in_the_source_but_zero():
+    crossbar = sym.slip_check("5.1-I23-I34")["parts"]["crossbar"]
+    assert crossbar["source_integrals"] == () and crossbar["source_value"] == 0
+    assert crossbar["correct_value"] == 0 and len(crossbar["correct_integrals"]) == 1
+
+
+def test_i33_slip_has_the_right_value_but_the_wrong_integrand():
+    check = sym.slip_check("5.1-I33-integrand")
+    assert check["difference"] == 0
+    assert is_zero(check["parts"]["stem"]["integrand_difference"] - S.r**3 * sp.cos(2 * S.theta))
+
+
+def test_corrected_integrals_are_those_of_the_derivation():
+    _, bar = sym.integrand_table()["I11"]
+    crossbar = sym.slip_check("5.1-I11-offset")["parts"]["crossbar"]
+    assert crossbar["correct_integrals"][0].limits == bar.limits
+    assert is_zero(crossbar["correct_value"] - sym.component_integrals()["I11"][1].subs(S.C3, sym.center_of_mass()[2]))
+
+
+def test_linear_boundaries_check_gives_the_curved_arc():
+    check = sym.slip_check("4.2-linear-boundaries")
+    arc = check["correct_value"]
+    assert arc.subs(S.a, check["arc_end"]) == 0
+    assert sp.diff(arc, S.a, 2) != 0                                  # not a straight line
+    assert math.isclose(float(check["arc_peak_b"]), (69 - 11 * math.sqrt(33)) / 64, rel_tol=1e-12)
+
+
+# --- validation ----------------------------------------------------------------------------------
+
+@pytest.mark.parametrize("bad", [None, "I33", 3.0, True, np.array([1.0]), sp.nan, sp.oo, sp.zoo * sp.Symbol("R_1", positive=True)])
+def test_evaluate_at_refuses_a_bad_expression(bad):
+    with pytest.raises((TypeError, ValueError), match="expr"):
+        sym.evaluate_at(bad, THandle(1, 3, 1, 4))
+
+
+def test_evaluate_at_refuses_foreign_symbols_and_bad_handles():
+    with pytest.raises(ValueError, match="expr"):
+        sym.evaluate_at(S.a + S.R1, THandle(1, 3, 1, 4))
+    for bad in (None, "handle", (1, 3, 1, 4), 2.0):
+        with pytest.raises(TypeError, match="handle"):
+            sym.evaluate_at(sym.volume(), bad)
+
+
+@pytest.mark.parametrize("bad, error", [(None, TypeError), (3, TypeError), ("no-such-slip", ValueError), (True, TypeError),
+                                        ("2.1.4-subscripts", ValueError), ("5.1-CM3-stem-z-limit", ValueError)])
+def test_slip_check_refuses_keys_without_an_integral_check(bad, error):
+    with pytest.raises(error, match="key"):
+        sym.slip_check(bad)

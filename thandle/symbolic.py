@@ -1,0 +1,654 @@
+r"""The T-handle's mass properties by direct symbolic integration.
+
+Each cylinder is integrated in its own cylindrical coordinates, as in the
+appendix (section 5.1) of the source notes:
+
+* stem (cylinder 1): :math:`x_1 = r\cos\theta`, :math:`x_2 = r\sin\theta`,
+  :math:`x_3 = z`, :math:`dV = r\,dr\,d\theta\,dz`, with :math:`0 \le z \le H_1`;
+* crossbar (cylinder 2): :math:`x_1 = \rho\cos\phi`, :math:`x_2 = y`,
+  :math:`x_3 = \rho\sin\phi + H_1 + R_2`, :math:`dV = \rho\,d\rho\,d\phi\,dy`,
+  with :math:`-H_2/2 \le y \le H_2/2`.
+
+For the inertia tensor the origin moves to the centre of mass: :math:`x_3` is
+shifted by :math:`-C_3`, so the stem runs over :math:`-C_3 \le z \le H_1 - C_3`.
+The integrals are evaluated with :func:`sympy.integrate` in the symbols
+:math:`R_1, H_1, R_2, H_2` (positive) and :math:`C_3`, after which the true value
+of :math:`C_3` is substituted and the results are simplified.
+
+All expressions are for unit density, as in the source; volume, mass and
+moments scale linearly with the density (:func:`evaluate_at` applies it).
+
+The appendix of the source has slips in its limits and integrands; the
+integrals here are the corrected ones. The slips are listed in
+:data:`thandle.errata.ERRATA`; :func:`slip_check` integrates what the source
+prints for each of them (keyed by the errata keys in :data:`SLIP_CHECK_KEYS`)
+and the correct form, for the errata appendix.
+
+Examples
+--------
+>>> import sympy
+>>> s = symbols()
+>>> center_of_mass()[2] == sympy.simplify(source_closed_forms()["4.1.7"])
+True
+>>> inertia_tensor()[0, 1]
+0
+>>> ratio_moments()[2]
+6*a + b**3 + 3*b
+"""
+
+from __future__ import annotations
+
+from functools import lru_cache
+from types import MappingProxyType, SimpleNamespace
+from typing import Any
+
+import numpy as np
+import sympy as sp
+
+
+__all__ = [
+    "symbols",
+    "integrand_table",
+    "component_integrals",
+    "volume",
+    "center_of_mass",
+    "inertia_tensor",
+    "principal_moments",
+    "reduced_moments",
+    "ratio_moments",
+    "source_closed_forms",
+    "equal_moment_conditions",
+    "boundary_curves",
+    "boundary_asymptote",
+    "evaluate_at",
+    "SLIP_CHECK_KEYS",
+    "slip_check",
+]
+
+# ---------------------------------------------------------------------------
+# Symbols
+# ---------------------------------------------------------------------------
+_R1, _H1, _R2, _H2 = sp.symbols("R_1 H_1 R_2 H_2", positive=True)
+_R, _a, _b = sp.symbols("R a b", positive=True)
+_C3 = sp.Symbol("C_3", positive=True)
+_r, _rho = sp.symbols("r rho", nonnegative=True)
+_theta, _phi = sp.symbols("theta phi", real=True)
+_z, _y = sp.symbols("z y", real=True)
+_PI = sp.pi
+
+_SYMBOLS = SimpleNamespace(
+    R1=_R1, H1=_H1, R2=_R2, H2=_H2, R=_R, a=_a, b=_b, C3=_C3,
+    r=_r, theta=_theta, z=_z, rho=_rho, phi=_phi, y=_y,
+)
+
+
+def symbols() -> SimpleNamespace:
+    """The sympy symbols used by this module, as attributes.
+
+    ``R1, H1, R2, H2`` (stem radius and height, crossbar radius and length),
+    ``R, a, b`` (common radius and the ratios ``a = H1/R``, ``b = H2/R``),
+    ``C3`` (height of the centre of mass), and the integration variables
+    ``r, theta, z`` (stem) and ``rho, phi, y`` (crossbar).
+
+    Examples
+    --------
+    >>> s = symbols()
+    >>> s.R1, s.a, s.rho
+    (R_1, a, rho)
+    >>> s.H2.is_positive
+    True
+    """
+    return _SYMBOLS
+
+
+# ---------------------------------------------------------------------------
+# The integrals as the reader writes them
+# ---------------------------------------------------------------------------
+def _stem_coordinates(shift):
+    return (_r * sp.cos(_theta), _r * sp.sin(_theta), _z)
+
+
+def _crossbar_coordinates(shift):
+    return (_rho * sp.cos(_phi), _y, _rho * sp.sin(_phi) + _H1 + _R2 - shift)
+
+
+def _stem_integral(integrand, shift):
+    """Integral over the stem of ``integrand`` (without the Jacobian r)."""
+    return sp.Integral(_r * integrand, (_z, -shift, _H1 - shift), (_r, 0, _R1), (_theta, 0, 2 * _PI))
+
+
+def _crossbar_integral(integrand):
+    """Integral over the crossbar of ``integrand`` (without the Jacobian rho)."""
+    return sp.Integral(_rho * integrand, (_y, -_H2 / 2, _H2 / 2), (_rho, 0, _R2), (_phi, 0, 2 * _PI))
+
+
+def _inertia_integrand(x, j, k):
+    """delta_jk |x|^2 - x_j x_k, written as the reader would: the other two squares, or -x_j x_k."""
+    if j == k:
+        return sp.Add(*(x[i] ** 2 for i in range(3) if i != j), evaluate=False)
+    return -x[j] * x[k]
+
+
+_NAMES = ("V", "CM1", "CM2", "CM3") + tuple(f"I{j}{k}" for j in (1, 2, 3) for k in (1, 2, 3))
+
+
+@lru_cache(maxsize=None)
+def _table():
+    table = {}
+    table["V"] = (_stem_integral(sp.Integer(1), 0), _crossbar_integral(sp.Integer(1)))
+    stem, bar = _stem_coordinates(0), _crossbar_coordinates(0)
+    for i in range(3):
+        table[f"CM{i + 1}"] = (_stem_integral(stem[i], 0), _crossbar_integral(bar[i]))
+    stem, bar = _stem_coordinates(_C3), _crossbar_coordinates(_C3)
+    for j in range(3):
+        for k in range(3):
+            table[f"I{j + 1}{k + 1}"] = (
+                _stem_integral(_inertia_integrand(stem, j, k), _C3),
+                _crossbar_integral(_inertia_integrand(bar, j, k)),
+            )
+    return MappingProxyType(table)
+
+
+def integrand_table() -> MappingProxyType:
+    r"""The unevaluated integrals, one pair (stem, crossbar) per quantity.
+
+    Keys are ``"V"`` (volume), ``"CM1"``, ``"CM2"``, ``"CM3"`` (the first
+    moments :math:`\iiint x_i\,dV`, which divided by V give the centre of mass)
+    and ``"I11"`` ... ``"I33"`` (all nine inertia components about the centre
+    of mass, with the height of the centre of mass left as the symbol ``C3``).
+    Values are tuples of two :class:`sympy.Integral`, in the order of the
+    source: innermost ``dz`` (``dy``), then ``dr`` (``d rho``), then the angle.
+
+    Examples
+    --------
+    >>> stem, bar = integrand_table()["I11"]
+    >>> stem
+    Integral(r*(r**2*sin(theta)**2 + z**2), (z, -C_3, -C_3 + H_1), (r, 0, R_1), (theta, 0, 2*pi))
+    >>> bar.limits[0]
+    (y, -H_2/2, H_2/2)
+    """
+    return _table()
+
+
+def _evaluate(integral):
+    """Evaluate a triple integral over a box of constant limits.
+
+    The integrand is expanded, and the angle (the last, outermost limit) is
+    integrated first: with constant limits the order does not matter (Fubini),
+    and a full turn kills most terms at once, which makes sympy faster.
+    """
+    limits = integral.limits
+    variables = {limit[0] for limit in limits}
+    if any((lo.free_symbols | hi.free_symbols) & variables for _, lo, hi in limits):  # pragma: no cover
+        return sp.integrate(sp.expand(integral.function), *limits)  # not a box: keep the written order
+    return sp.integrate(sp.expand(integral.function), limits[-1], *limits[:-1])
+
+
+@lru_cache(maxsize=None)
+def _evaluated():
+    return MappingProxyType({name: tuple(_evaluate(part) for part in pair) for name, pair in _table().items()})
+
+
+def component_integrals() -> MappingProxyType:
+    """The integrals of :func:`integrand_table` evaluated, per cylinder.
+
+    Values are tuples ``(stem, crossbar)`` of sympy expressions; the inertia
+    components still contain the symbol ``C3``.
+
+    Examples
+    --------
+    >>> component_integrals()["V"]
+    (pi*H_1*R_1**2, pi*H_2*R_2**2)
+    >>> component_integrals()["I12"]
+    (0, 0)
+    """
+    return _evaluated()
+
+
+# ---------------------------------------------------------------------------
+# Results
+# ---------------------------------------------------------------------------
+@lru_cache(maxsize=None)
+def volume() -> sp.Expr:
+    """Volume of the handle (4.1.4), equal to its mass at unit density.
+
+    Examples
+    --------
+    >>> volume()
+    pi*H_1*R_1**2 + pi*H_2*R_2**2
+    """
+    return sp.Add(*_evaluated()["V"])
+
+
+@lru_cache(maxsize=None)
+def center_of_mass() -> sp.Matrix:
+    """Centre of mass (3 x 1 Matrix) in the source's frame, (4.1.5) to (4.1.8).
+
+    Examples
+    --------
+    >>> center_of_mass()[:2]
+    [0, 0]
+    >>> center_of_mass()[2]
+    (H_1**2*R_1**2/2 + H_2*R_2**2*(H_1 + R_2))/(H_1*R_1**2 + H_2*R_2**2)
+    """
+    first_moments = [sp.Add(*_evaluated()[f"CM{i}"]) for i in (1, 2, 3)]
+    return sp.Matrix([sp.simplify(m / volume()) for m in first_moments])  # keeps the form of (4.1.7)
+
+
+@lru_cache(maxsize=None)
+def inertia_tensor() -> sp.Matrix:
+    """All nine components of the inertia tensor about the centre of mass (unit density).
+
+    The off-diagonal components come out exactly zero, so x1, x2, x3 are
+    principal axes; the diagonal is (4.1.9) to (4.1.11).
+
+    Examples
+    --------
+    >>> I = inertia_tensor()
+    >>> I.is_diagonal()
+    True
+    >>> I[2, 2]
+    pi*(6*H_1*R_1**4 + H_2**3*R_2**2 + 3*H_2*R_2**4)/12
+    """
+    c3 = center_of_mass()[2]
+    values = _evaluated()
+    return sp.Matrix(
+        3, 3, lambda j, k: sp.factor(sp.cancel(sp.Add(*values[f"I{j + 1}{k + 1}"]).subs(_C3, c3)))
+    )
+
+
+def principal_moments() -> tuple:
+    """The diagonal (I1, I2, I3) of :func:`inertia_tensor`.
+
+    Examples
+    --------
+    >>> I1, I2, I3 = principal_moments()
+    >>> I3.has(symbols().H1)
+    True
+    """
+    tensor = inertia_tensor()
+    return tuple(tensor[i, i] for i in range(3))
+
+
+@lru_cache(maxsize=None)
+def reduced_moments() -> tuple:
+    """(I1, I2, I3) with equal radii R1 = R2 = R, the forms (4.2.2) to (4.2.4).
+
+    Examples
+    --------
+    >>> reduced_moments()[2]
+    pi*R**2*(6*H_1*R**2 + H_2**3 + 3*H_2*R**2)/12
+    """
+    return tuple(sp.factor(sp.cancel(m.subs({_R1: _R, _R2: _R}))) for m in principal_moments())
+
+
+@lru_cache(maxsize=None)
+def ratio_moments() -> tuple:
+    """(I1, I2, I3) in units of pi R^5 / 12 with H1 = a R, H2 = b R, the forms (4.2.8) to (4.2.10).
+
+    Examples
+    --------
+    >>> ratio_moments()[2]
+    6*a + b**3 + 3*b
+    """
+    unit = _PI * _R**5 / 12
+    return tuple(
+        sp.factor(sp.cancel(m.subs({_H1: _a * _R, _H2: _b * _R}) / unit)) for m in reduced_moments()
+    )
+
+
+@lru_cache(maxsize=None)
+def _source_closed_forms():
+    R1, H1, R2, H2, R, a, b, pi = _R1, _H1, _R2, _H2, _R, _a, _b, _PI
+    den = 12 * (H1 * R1**2 + H2 * R2**2)
+    forms = {
+        "4.1.4": pi * R1**2 * H1 + pi * R2**2 * H2,
+        "4.1.7": (sp.Rational(1, 2) * pi * H1**2 * R1**2 + pi * H2 * R2**2 * (H1 + R2))
+        / (pi * R1**2 * H1 + pi * R2**2 * H2),
+        "4.1.9": pi * (H1**4 * R1**4 + 4 * H1**3 * H2 * R2**2 * R1**2
+                       + H1 * H2 * R2**2 * R1**2 * (H2**2 + 3 * (R1**2 + 5 * R2**2))) / den
+        + pi * (H2**2 * R2**4 * (H2**2 + 3 * R2**2) + 3 * H1**2 * (4 * H2 * R2**3 * R1**2 + R1**6)) / den,
+        "4.1.10": pi * (6 * H2**2 * R2**6 + 4 * H1**3 * H2 * R1**2 * R2**2
+                        + 3 * H1 * H2 * R1**2 * (R1**2 + 6 * R2**2) * R2**2) / den
+        + pi * (H1**4 * R1**4 + 3 * H1**2 * (4 * H2 * R2**3 * R1**2 + R1**6)) / den,
+        "4.1.11": sp.Rational(1, 12) * pi * (6 * H1 * R1**4 + 3 * H2 * R2**4 + H2**3 * R2**2),
+        "4.2.2": pi * R**2 * (H1 * (18 * H2 * R**2 + H2**3) + 3 * H2**2 * R**2 + 3 * H1**2 * R * (4 * H2 + R)
+                              + H1**4 + 4 * H2 * H1**3 + H2**4) / (12 * (H1 + H2)),
+        "4.2.3": pi * R**2 * (21 * H2 * H1 * R**2 + 6 * H2**2 * R**2 + 3 * H1**2 * R * (4 * H2 + R)
+                              + H1**4 + 4 * H2 * H1**3) / (12 * (H1 + H2)),
+        "4.2.4": sp.Rational(1, 12) * pi * R**2 * (3 * H2 * R**2 + 6 * H1 * R**2 + H2**3),
+        "4.2.5": pi * R**5 * (a**4 + 4 * a**3 * b + 3 * a**2 * (4 * b + 1) + a * b * (b**2 + 18)
+                              + b**2 * (b**2 + 3)) / (12 * (a + b)),
+        "4.2.6": pi * R**5 * (a**4 + 4 * a**3 * b + 3 * a**2 * (4 * b + 1) + 21 * a * b + 6 * b**2) / (12 * (a + b)),
+        "4.2.7": sp.Rational(1, 12) * pi * R**5 * (6 * a + b**3 + 3 * b),
+        "4.2.8": (a**4 + 4 * a**3 * b + 3 * a**2 * (4 * b + 1) + a * b * (b**2 + 18) + b**2 * (b**2 + 3)) / (a + b),
+        "4.2.9": (a**4 + 4 * a**3 * b + 3 * a**2 * (4 * b + 1) + 21 * a * b + 6 * b**2) / (a + b),
+        "4.2.10": 6 * a + b**3 + 3 * b,
+    }
+    return MappingProxyType(forms)
+
+
+def source_closed_forms() -> MappingProxyType:
+    """The source's closed forms, keyed by equation number, typed in as printed.
+
+    ``"4.1.4"`` volume, ``"4.1.7"`` C3, ``"4.1.9"``-``"4.1.11"`` I11, I22, I33
+    (general radii); ``"4.2.2"``-``"4.2.4"`` equal radii R; ``"4.2.5"``-``"4.2.7"``
+    the same with H1 = a R, H2 = b R; ``"4.2.8"``-``"4.2.10"`` in units of pi R^5/12.
+
+    Examples
+    --------
+    >>> import sympy
+    >>> sympy.simplify(source_closed_forms()["4.1.11"] - inertia_tensor()[2, 2])
+    0
+    """
+    return _source_closed_forms()
+
+
+# ---------------------------------------------------------------------------
+# Where two moments are equal (geometry chapter)
+# ---------------------------------------------------------------------------
+def _sign_polynomial(expr):
+    """The factors of a rational function of a, b that can change sign for a, b > 0."""
+    _, factors = sp.factor_list(sp.numer(sp.together(expr)))
+    denominator_ok = sp.denom(sp.together(expr)).is_positive
+    if not denominator_ok:  # pragma: no cover - never happens for these moments
+        raise RuntimeError(f"denominator of {expr} not manifestly positive")
+    kept = [base**power for base, power in factors if not base.is_positive]
+    return sp.expand(sp.Mul(*kept))
+
+
+@lru_cache(maxsize=None)
+def _conditions():
+    I1, I2, I3 = ratio_moments()
+    return MappingProxyType(
+        {"I1-I2": _sign_polynomial(I1 - I2), "I1-I3": _sign_polynomial(I1 - I3), "I2-I3": _sign_polynomial(I2 - I3)}
+    )
+
+
+def equal_moment_conditions() -> MappingProxyType:
+    """Polynomials P(a, b) with the same sign as each difference of moments, for a, b > 0.
+
+    ``"I1-I2"``, ``"I1-I3"``, ``"I2-I3"``: the difference is P times a factor
+    that is positive for every handle, so the boundary ``Ii = Ij`` is ``P = 0``.
+
+    Examples
+    --------
+    >>> equal_moment_conditions()["I1-I2"]
+    b**2 - 3
+    >>> equal_moment_conditions()["I1-I3"]
+    a**3 + 4*a**2*b + 12*a*b - 3*a + 9*b
+    """
+    return _conditions()
+
+
+@lru_cache(maxsize=None)
+def _curves():
+    conditions = _conditions()
+    i1_i2 = sp.solve(conditions["I1-I2"], _b)
+    i1_i3 = sp.solve(conditions["I1-I3"], _b)
+    return MappingProxyType({"I1=I2": sp.factor(i1_i2[0]), "I1=I3": sp.factor(i1_i3[0])})
+
+
+def boundary_curves() -> MappingProxyType:
+    """The boundaries that are explicit curves b(a).
+
+    ``"I1=I2"``: b = sqrt(3) for every a; ``"I1=I3"``: b = a (3 - a^2) / (2 a + 3)^2,
+    an arc over 0 < a < sqrt(3). (I2 = I3 is a quartic with no simpler form; see
+    :func:`equal_moment_conditions` and :func:`boundary_asymptote`.)
+
+    Examples
+    --------
+    >>> boundary_curves()["I1=I2"]
+    sqrt(3)
+    >>> boundary_curves()["I1=I3"]
+    -a*(a**2 - 3)/(2*a + 3)**2
+    """
+    return _curves()
+
+
+@lru_cache(maxsize=None)
+def _asymptote():
+    poly = sp.Poly(_conditions()["I2-I3"], _a, _b)
+    degree = poly.total_degree()
+    c, d, t = sp.symbols("c d t")
+    # b = c a + d on P(a, b) = 0 for large a: the two leading powers of a must vanish.
+    series = sp.expand(poly.as_expr().subs(_b, c * _a + d))
+    top = sp.Poly(series, _a).coeff_monomial(_a**degree)
+    slopes = [root for root in sp.Poly(top, c).all_roots() if root.is_real and root > 0]
+    if len(slopes) != 1:  # pragma: no cover
+        raise RuntimeError(f"expected one positive slope, got {slopes}")
+    slope = slopes[0]
+    next_coeff = sp.Poly(series, _a).coeff_monomial(_a ** (degree - 1)).subs(c, slope)
+    intercept = sp.solve(next_coeff, d)[0]
+    return MappingProxyType({"slope_polynomial": sp.Poly(top, c).as_expr().subs(c, t),
+                             "slope": slope, "intercept": sp.nsimplify(intercept) if intercept.is_Rational else intercept})
+
+
+def boundary_asymptote() -> MappingProxyType:
+    """The straight line b = c a + d that the I2 = I3 boundary approaches for large a.
+
+    Returns ``slope`` c (exact: the positive real root of ``slope_polynomial``
+    in the variable ``t``) and ``intercept`` d (exact, in terms of c).
+
+    Examples
+    --------
+    >>> asymptote = boundary_asymptote()
+    >>> asymptote["slope_polynomial"]
+    -t**4 - t**3 + 4*t + 1
+    >>> round(float(asymptote["slope"]), 6), round(float(asymptote["intercept"]), 6)
+    (1.401119, 1.304202)
+    """
+    return _asymptote()
+
+
+# ---------------------------------------------------------------------------
+# Numbers
+# ---------------------------------------------------------------------------
+def evaluate_at(expr: Any, handle: Any) -> Any:
+    """Evaluate an expression of this module at the dimensions and density of a handle.
+
+    Parameters
+    ----------
+    expr : sympy expression or Matrix
+        In ``R1, H1, R2, H2`` (and possibly ``C3``, which is replaced by its value).
+        A Matrix of shape (3, 1) is taken as a position (the centre of mass) and
+        returned as is; anything else is a volume-like quantity (volume, mass,
+        inertia) and is multiplied by the density of ``handle``.
+    handle : thandle.THandle
+
+    Returns
+    -------
+    float or ndarray
+        A float for a scalar, an ndarray for a Matrix.
+
+    Examples
+    --------
+    >>> from thandle import THandle
+    >>> h = THandle(1, 3, 1, 4)
+    >>> evaluate_at(center_of_mass(), h).round(6)
+    array([0.      , 0.      , 2.928571])
+    >>> round(evaluate_at(inertia_tensor()[2, 2], h), 6)
+    24.609142
+    """
+    from .bodies import THandle
+
+    if not isinstance(handle, THandle):
+        raise TypeError(f"handle must be a thandle.THandle, got {handle!r}")
+    if isinstance(expr, (bool, np.bool_)) or not isinstance(expr, (sp.Basic, sp.MatrixBase)):
+        raise TypeError(f"expr must be a sympy expression or Matrix, got {expr!r}")
+    if expr.has(sp.nan, sp.oo, -sp.oo, sp.zoo):
+        raise ValueError(f"expr must be finite, got {expr!r}")
+    free = expr.free_symbols
+    allowed = {_R1, _H1, _R2, _H2, _C3}
+    if not free <= allowed:
+        raise ValueError(f"expr must depend only on R1, H1, R2, H2 and C3, got {expr!r}")
+    values = {_R1: handle.R1, _H1: handle.H1, _R2: handle.R2, _H2: handle.H2}
+    values[_C3] = center_of_mass()[2].subs(values)
+    value = expr.subs(_C3, values[_C3]).subs(values)
+    is_position = isinstance(expr, sp.MatrixBase) and expr.shape == (3, 1)
+    factor = 1.0 if is_position else handle.density
+    if isinstance(expr, sp.MatrixBase):
+        return factor * np.array(value.evalf(17).tolist(), dtype=float).reshape(expr.shape if not is_position else (3,))
+    return factor * float(value.evalf(17))
+
+
+# ---------------------------------------------------------------------------
+# Checks of the source's slips in sections 4.1-4.2 and the appendix 5.1
+# ---------------------------------------------------------------------------
+# The slips themselves (where, what the source has, the correct form) are listed once,
+# in thandle.errata.ERRATA; here are only the integrals that prove them, keyed by the
+# same keys. Each part is (name, source integrals, correct integrals): the integrals as
+# the source prints them and as corrected, unevaluated. An empty tuple is a term the
+# source leaves out.
+def _stem_region(z_lo, z_hi, r_hi=_R1, theta_hi=2 * _PI):
+    return ((_z, z_lo, z_hi), (_r, 0, r_hi), (_theta, 0, theta_hi))
+
+
+def _bar_region(y_lo, y_hi, rho_hi=_R2, phi_hi=2 * _PI):
+    return ((_y, y_lo, y_hi), (_rho, 0, rho_hi), (_phi, 0, phi_hi))
+
+
+def _slip_parts(key):
+    """((part name, source integrals, correct integrals), ...) for an erratum key."""
+    c, r, z, th, rho, y, ph = _C3, _r, _z, _theta, _rho, _y, _phi
+    H1, H2, R2 = _H1, _H2, _R2
+    half = H2 / 2
+    stem_cm, bar_cm = _stem_region(0, H1), _bar_region(-half, half)   # source frame, for V and CM
+    stem_i, bar_i = _stem_region(-c, H1 - c), _bar_region(-half, half)  # about the centre of mass
+    I = sp.Integral
+    if key == "4.1.1-triple-integral":
+        # the stem's volume: a double integral over r, theta gives only the cross-section
+        return (("stem", (I(r, (r, 0, _R1), (th, 0, 2 * _PI)),), (I(r, *stem_cm),)),)
+    if key == "5.1-volume-jacobian":
+        return (("stem", (I(1, *stem_cm),), (I(r, *stem_cm),)),
+                ("crossbar", (I(1, *bar_cm),), (I(rho, *bar_cm),)))
+    if key == "5.1-cm-x1-limits":
+        return (("stem", (I(r**2 * sp.cos(th), *_stem_region(1, H1)),), (I(r**2 * sp.cos(th), *stem_cm),)),
+                ("crossbar", (I(rho**2 * sp.cos(ph), *_bar_region(0, 2 * _PI)),),
+                 (I(rho**2 * sp.cos(ph), *bar_cm),)))
+    if key == "5.1-cm-x3-limits":
+        f = rho * (rho * sp.sin(ph) + H1 + R2)
+        return (("stem", (I(r * z, *_stem_region(1, H1)),), (I(r * z, *stem_cm),)),
+                ("crossbar", (I(f, *_bar_region(0, R2)),), (I(f, *bar_cm),)))
+    if key == "5.1-I11-offset":
+        return (("crossbar", (I(rho * (y**2 + (rho * sp.sin(ph) + H1 + H2 - c) ** 2), *bar_i),),
+                 (I(rho * (y**2 + (rho * sp.sin(ph) + H1 + R2 - c) ** 2), *bar_i),)),)
+    if key == "5.1-I22-limit":
+        f = r * (r**2 * sp.cos(th) ** 2 + z**2)
+        return (("stem", (I(f, *_stem_region(-c, H1)),), (I(f, *stem_i),)),)
+    if key == "5.1-I33-integrand":
+        return (("stem", (I(r * (r**2 * sp.cos(th) ** 2 + r**2 * sp.cos(th) ** 2), *stem_i),),
+                 (I(r * (r**2 * sp.cos(th) ** 2 + r**2 * sp.sin(th) ** 2), *stem_i),)),)
+    if key == "5.1-I12-integrand":
+        f = -r**3 * sp.cos(th) * sp.sin(th)
+        return (("stem", (I(f, *_stem_region(0, 1, r_hi=1)),), (I(f, *stem_i),)),
+                ("crossbar", (I(-y * sp.cos(ph), *_bar_region(0, 2, rho_hi=half)),),
+                 (I(-rho**2 * y * sp.cos(ph), *bar_i),)))
+    if key == "5.1-I13-limits":
+        f = -r**2 * z * sp.cos(th)
+        g = -rho**2 * sp.cos(ph) * (H1 - c + R2 + rho * sp.sin(ph))
+        return (("stem", (I(f, *_stem_region(0, 1, r_hi=1, theta_hi=2)),), (I(f, *stem_i),)),
+                ("crossbar", (I(g, *_bar_region(0, 2, rho_hi=1, phi_hi=2)),), (I(g, *bar_i),)))
+    if key == "5.1-I23-I34":
+        f = r**2 * z * sp.sin(th)
+        return (("stem", (I(f, *_stem_region(0, 1, r_hi=1)),), (I(-f, *stem_i),)),        # second line: sign dropped
+                ("crossbar", (), (I(-rho * y * (rho * sp.sin(ph) + H1 + R2 - c), *bar_i),)))  # term missing
+    raise AssertionError(key)  # pragma: no cover - SLIP_CHECK_KEYS lists the keys handled above
+
+
+SLIP_CHECK_KEYS: tuple[str, ...] = (
+    "4.1.1-triple-integral", "5.1-volume-jacobian", "5.1-cm-x1-limits", "5.1-cm-x3-limits",
+    "5.1-I11-offset", "5.1-I22-limit", "5.1-I33-integrand", "5.1-I12-integrand", "5.1-I13-limits",
+    "5.1-I23-I34", "4.2-linear-boundaries",
+)
+"""Keys of :data:`thandle.errata.ERRATA` that :func:`slip_check` computes."""
+
+
+def _region_volume(integrals):
+    """Volume of the solid the limits describe (integrand replaced by the Jacobian), or None."""
+    if not integrals or any(len(i.limits) != 3 for i in integrals):
+        return None
+    return sp.simplify(sp.Add(*(
+        sp.integrate(_r if i.limits[0][0] == _z else _rho, *i.limits) for i in integrals)))
+
+
+def _value(integrals, c3):
+    return sp.factor(sp.cancel(sp.Add(*(_evaluate(i) for i in integrals)).subs(_C3, c3)))
+
+
+@lru_cache(maxsize=None)
+def _slip_check(key):
+    from .errata import find
+
+    result = {"key": key, "erratum": find(key)}
+    if key == "4.2-linear-boundaries":
+        arc = boundary_curves()["I1=I3"]
+        peak = [x for x in sp.solve(sp.diff(arc, _a), _a) if x.is_positive][0]
+        result.update(parts=MappingProxyType({}), source_value=None, correct_value=arc, difference=None,
+                      arc_end=sp.sqrt(3), arc_peak_a=peak,
+                      arc_peak_b=sp.nsimplify(sp.simplify(arc.subs(_a, peak))),
+                      asymptote=(boundary_asymptote()["slope"], boundary_asymptote()["intercept"]))
+        return MappingProxyType(result)
+    c3 = center_of_mass()[2]
+    parts = {}
+    for name, source, correct in _slip_parts(key):
+        source_value, correct_value = _value(source, c3), _value(correct, c3)
+        part = {"source_integrals": source, "correct_integrals": correct,
+                "source_value": source_value, "correct_value": correct_value,
+                "difference": sp.factor(sp.cancel(source_value - correct_value)),
+                "region_volume_source": _region_volume(source), "region_volume_correct": _region_volume(correct),
+                "integrand_difference": None}
+        if len(source) == 1 and len(correct) == 1 and source[0].limits == correct[0].limits:
+            part["integrand_difference"] = sp.simplify(source[0].function - correct[0].function)
+        parts[name] = MappingProxyType(part)
+    total = {field: sp.factor(sp.cancel(sp.Add(*(p[field] for p in parts.values()))))
+             for field in ("source_value", "correct_value", "difference")}
+    result.update(parts=MappingProxyType(parts), **total)
+    return MappingProxyType(result)
+
+
+def slip_check(key: str) -> MappingProxyType:
+    """Integrate what the source prints for an erratum of §4.1/§5.1 and the correct form, and compare.
+
+    The slips are listed once, in :data:`thandle.errata.ERRATA`; this function
+    does the computation behind the errata keys in :data:`SLIP_CHECK_KEYS`.
+
+    Parameters
+    ----------
+    key : str
+        The :attr:`~thandle.errata.Erratum.key` of an erratum, one of :data:`SLIP_CHECK_KEYS`.
+
+    Returns
+    -------
+    mapping
+        ``key``; ``erratum`` (the :class:`thandle.errata.Erratum`); ``parts``, a
+        mapping from the part of the handle (``"stem"``, ``"crossbar"``) to that
+        part's ``source_integrals`` and ``correct_integrals`` (unevaluated; an
+        empty tuple is a term the source leaves out), their values
+        ``source_value`` and ``correct_value`` (unit density, C3 replaced by its
+        value), ``difference`` (source minus correct), ``region_volume_source``
+        and ``region_volume_correct`` (the volume of the solid the limits
+        describe, which shows a wrong limit even when the integral vanishes by
+        symmetry; None when not a triple integral), and
+        ``integrand_difference`` (when only the integrand differs, else None);
+        and ``source_value``, ``correct_value``, ``difference`` summed over the
+        parts. For ``"4.2-linear-boundaries"`` the parts are empty and the
+        mapping holds the curved boundaries instead: ``correct_value`` (the
+        arc I1 = I3 as b(a)), ``arc_end``, ``arc_peak_a``, ``arc_peak_b`` and
+        ``asymptote`` (slope and intercept of the line that I2 = I3 approaches).
+
+    Examples
+    --------
+    >>> check = slip_check("5.1-cm-x3-limits")["parts"]["stem"]
+    >>> check["source_value"], check["correct_value"]
+    (pi*R_1**2*(H_1 - 1)*(H_1 + 1)/2, pi*H_1**2*R_1**2/2)
+    >>> slip_check("5.1-I13-limits")["parts"]["stem"]["source_value"]
+    -sin(2)/6
+    >>> slip_check("5.1-I22-limit")["erratum"].where
+    '§5.1, $I_{22}$ (4.1.10)'
+    """
+    if not isinstance(key, str):
+        raise TypeError(f"key must be a string, got {key!r} ({type(key).__name__})")
+    if key not in SLIP_CHECK_KEYS:
+        raise ValueError(f"key must be one of {', '.join(SLIP_CHECK_KEYS)}; got {key!r}")
+    return _slip_check(key)
