@@ -65,7 +65,11 @@ def _numeric(lagrangian, coordinates, time, parameters) -> NumericLagrangian:
 
 
 def _check_path(name, path, grid, n) -> np.ndarray:
-    return real_array(name, path, shape=(grid.size, n))
+    path = real_array(name, path, shape=(None, None))
+    if path.shape != (grid.size, n):
+        raise ValueError(f"{name} must have shape (points of grid, number of coordinates) = {(grid.size, n)}, "
+                         f"got shape {path.shape}")
+    return path
 
 
 def _segments(nl, grid, path, rule):
@@ -256,7 +260,9 @@ def path_family(true_path, variation, epsilons) -> np.ndarray:
            [0. , 1. , 1. ]])
     """
     true_path = real_array("true_path", true_path, shape=(None, None))
-    variation = real_array("variation", variation, shape=true_path.shape)
+    variation = real_array("variation", variation, shape=(None, None))
+    if variation.shape != true_path.shape:
+        raise ValueError(f"variation must have the shape of true_path {true_path.shape}, got shape {variation.shape}")
     epsilons = real_array("epsilons", epsilons, shape=(None,))
     if true_path.shape[0] < 2:
         raise ValueError(f"true_path must have at least two points, got shape {true_path.shape}")

@@ -11,6 +11,7 @@ density in kg/m^3 give masses in kg and moments in kg m^2.
 
 from __future__ import annotations
 
+from collections.abc import Iterable
 from dataclasses import dataclass, field
 from functools import cached_property
 
@@ -110,7 +111,9 @@ class CompositeBody:
     parts: tuple = field(default_factory=tuple)
 
     def __post_init__(self) -> None:
-        parts = tuple(self.parts) if not isinstance(self.parts, (str, bytes)) else None
+        if isinstance(self.parts, (str, bytes)) or not isinstance(self.parts, Iterable):
+            raise TypeError(f"parts must be a non-empty sequence of bodies, got {self.parts!r}")
+        parts = tuple(self.parts)
         if not parts:
             raise ValueError(f"parts must be a non-empty sequence of bodies, got {self.parts!r}")
         for part in parts:
@@ -286,7 +289,10 @@ def moments_from_ratios(a, b) -> np.ndarray:
         raise ValueError(f"a must be positive, got {a!r}")
     if np.any(b <= 0):
         raise ValueError(f"b must be positive, got {b!r}")
-    a, b = np.broadcast_arrays(a, b)
+    try:
+        a, b = np.broadcast_arrays(a, b)
+    except ValueError:
+        raise ValueError(f"a and b must broadcast to one shape, got shapes {a.shape} and {b.shape}") from None
     common = a**4 + 4 * a**3 * b + 3 * a**2 * (4 * b + 1)
     i1 = (common + a * b * (b**2 + 18) + b**2 * (b**2 + 3)) / (a + b)
     i2 = (common + 21 * a * b + 6 * b**2) / (a + b)

@@ -146,7 +146,10 @@ def check_symbolic(name, answer, expected) -> bool:
         label = f"expected[{i}]" if many else "expected"
         if item is None or isinstance(item, (bool, np.bool_, str, bytes)) or not isinstance(item, (sp.Basic, numbers.Number)):
             raise TypeError(f"{label} must be a sympy expression or a number, got {item!r}")
-        checked.append(sp.sympify(item))
+        item = sp.sympify(item)
+        if item.has(sp.nan, sp.zoo, sp.oo, -sp.oo):
+            raise ValueError(f"{label} must be finite, got {item!r}")
+        checked.append(item)
     if answer is None or answer is Ellipsis:
         print(f"{name}: no answer yet (got {answer!r}). Replace the ... in the cell above with your expression.")
         return False

@@ -52,10 +52,8 @@ __all__ = [
     "solve_accelerations",
     "first_order_system",
     "NumericLagrangian",
-    "LagrangeSolution",
     "solve_lagrange",
     "evaluate_on_trajectory",
-    "MultiplierSolution",
     "newton_with_multiplier",
     "embed_trajectory",
     "constraint_force_from_lagrange",
@@ -451,7 +449,7 @@ def evaluate_on_trajectory(expression, coordinates, time, solution, parameters=N
     if not isinstance(solution, LagrangeSolution):
         raise TypeError(f"solution must be a LagrangeSolution from solve_lagrange, got {solution!r}")
     if solution.q.shape[1] != len(coords):
-        raise ValueError(f"solution must have one column per coordinate ({len(coords)}), got shape {solution.q.shape}")
+        raise ValueError(f"solution must have one column per entry of coordinates ({len(coords)}), got shape {solution.q.shape}")
     parameters = check_parameters("parameters", parameters)
     q, v, a = _plain_symbols(coords)
     plain = _check_numeric("expression", _to_plain(expression, coords, time, q, v, a), set(q) | set(v) | set(a) | {time}, parameters)

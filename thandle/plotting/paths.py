@@ -151,7 +151,9 @@ def plot_convergence(steps, errors, order=None, xlabel="time step h (s)", ylabel
     'log'
     """
     steps = real_array("steps", steps, shape=(None,))
-    errors = real_array("errors", errors, shape=(steps.size,))
+    errors = real_array("errors", errors, shape=(None,))
+    if errors.shape != steps.shape:
+        raise ValueError(f"errors must have the shape of steps {steps.shape}, got shape {errors.shape}")
     if np.any(steps <= 0) or np.any(errors <= 0):
         raise ValueError(f"steps and errors must be positive for a log-log plot, got {steps!r} and {errors!r}")
     xlabel = _check_label("xlabel", xlabel)
