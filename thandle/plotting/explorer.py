@@ -206,9 +206,7 @@ def region_background(figsize=(6.4, 4.2), dpi=72, n=200):
     """
     size = figure_size("figsize", figsize)
     dpi = count("dpi", dpi, minimum=10)
-    if isinstance(n, bool) or not isinstance(n, int) or n < 10:
-        raise ValueError(f"n must be an integer of at least 10, got {n!r}")
-    return _background(size, dpi, n)
+    return _background(size, dpi, count("n", n, minimum=10))
 
 
 def draw_region_marker(ax, views):
