@@ -25,10 +25,10 @@ def _clean_html_keep_cache() -> None:
 
 def run(repeat: int = 3) -> dict:
     return {
-        "import thandle (s)": median_command([PYTHON, "-c", "import thandle"], repeat=7),
-        "book build, cold execution cache (s)": median_command(BUILD, repeat=repeat, before=_clean_everything),
-        "book build, warm execution cache (s)": median_command(BUILD, repeat=repeat, before=_clean_html_keep_cache),
-        "nbval on every chapter, 2 workers (s)": median_command(
+        "import thandle": median_command([PYTHON, "-c", "import thandle"], repeat=7),
+        "book build, cold execution cache": median_command(BUILD, repeat=repeat, before=_clean_everything),
+        "book build, warm execution cache": median_command(BUILD, repeat=repeat, before=_clean_html_keep_cache),
+        "nbval on every chapter, 2 workers": median_command(
             [PYTHON, "-m", "pytest", "-q", "-n", "2", "--dist", "loadfile", "--nbval-lax",
              "--nbval-sanitize-with", "tests/sanitize.cfg", "chapters"],
             repeat=repeat,
