@@ -130,6 +130,22 @@ def principal_moments_array(name: str, value: Any) -> np.ndarray:
     return moments
 
 
+def nonnegative_number(name: str, value: Any) -> float:
+    """A finite real number that is zero or more (a tolerance, a rate).
+
+    Examples
+    --------
+    >>> nonnegative_number("rtol", -1e-9)
+    Traceback (most recent call last):
+    ...
+    ValueError: rtol must be non-negative, got -1e-09
+    """
+    number = real_number(name, value)
+    if number < 0:
+        raise ValueError(f"{name} must be non-negative, got {value!r}")
+    return number
+
+
 def nonzero_number(name: str, value: Any) -> float:
     """A finite, nonzero real number (a spin rate, a scale).
 

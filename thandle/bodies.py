@@ -17,7 +17,7 @@ from functools import cached_property
 
 import numpy as np
 
-from ._validation import positive_length, real_array, real_number
+from ._validation import nonnegative_number, positive_length, real_array
 
 __all__ = ["Cylinder", "CompositeBody", "THandle", "moments_from_ratios"]
 
@@ -255,9 +255,7 @@ class THandle:
         >>> THandle.from_ratios(a=3, b=3**0.5).intermediate_axis() is None  # I1 = I2
         True
         """
-        rtol = real_number("rtol", rtol)
-        if rtol < 0:
-            raise ValueError(f"rtol must be non-negative, got {rtol!r}")
+        rtol = nonnegative_number("rtol", rtol)
         moments = self.principal_moments()
         spread = rtol * moments.max()
         order = np.argsort(moments)

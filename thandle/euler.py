@@ -40,7 +40,7 @@ from scipy.integrate import solve_ivp
 from scipy.spatial.transform import Rotation
 from scipy.special import ellipj, ellipkinc, ellipkm1
 
-from ._validation import principal_moments_array, real_array, real_number
+from ._validation import positive_length, principal_moments_array, real_array, real_number
 
 __all__ = [
     "euler_rhs",
@@ -83,13 +83,6 @@ def _times(value: Any, *, forward: bool) -> np.ndarray:
         if np.any(np.diff(t) <= 0):
             raise ValueError(f"t must be strictly increasing, got {value!r}")
     return t
-
-
-def _positive(name: str, value: Any) -> float:
-    number = real_number(name, value)
-    if number <= 0:
-        raise ValueError(f"{name} must be positive, got {value!r}")
-    return number
 
 
 def _method(value: Any) -> str:
@@ -514,8 +507,8 @@ def solve_numeric(I, omega0, t, method="DOP853", rtol=1e-12, atol=1e-14) -> np.n
     w0 = _omega("omega0", omega0)
     times = _times(t, forward=True)
     method = _method(method)
-    rtol = _positive("rtol", rtol)
-    atol = _positive("atol", atol)
+    rtol = positive_length("rtol", rtol)
+    atol = positive_length("atol", atol)
     if times[-1] == 0.0:
         return w0[None, :].copy()
     sol = solve_ivp(_free_rhs(moments), (0.0, times[-1]), w0, method=method, t_eval=times,
@@ -567,7 +560,7 @@ def solve_splitting(I, omega0, t, dt) -> np.ndarray:
     moments = principal_moments_array("I", I)
     w0 = _omega("omega0", omega0)
     times = _times(t, forward=True)
-    step = _positive("dt", dt)
+    step = positive_length("dt", dt)
     i1, i2, i3 = (float(x) for x in moments)
     j1, j2, j3 = (float(x) for x in moments * w0)
     out = np.empty((times.size, 3))
@@ -639,8 +632,8 @@ def orientation(I, omega0, t, rtol=1e-12, atol=1e-14) -> tuple[Rotation, np.ndar
     moments = principal_moments_array("I", I)
     w0 = _omega("omega0", omega0)
     times = _times(t, forward=True)
-    rtol = _positive("rtol", rtol)
-    atol = _positive("atol", atol)
+    rtol = positive_length("rtol", rtol)
+    atol = positive_length("atol", atol)
     euler = _free_rhs(moments)
 
     def rhs(time: float, y: np.ndarray) -> np.ndarray:

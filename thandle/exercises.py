@@ -24,7 +24,7 @@ import numbers
 import numpy as np
 import sympy as sp
 
-from ._validation import real_array, real_number
+from ._validation import nonnegative_number, real_array
 
 __all__ = ["check", "check_symbolic"]
 
@@ -33,13 +33,6 @@ def _check_name(name) -> str:
     if not isinstance(name, str) or not name.strip():
         raise TypeError(f"name must be a non-empty string naming the answer, got {name!r}")
     return name
-
-
-def _tolerance(label, value) -> float:
-    value = real_number(label, value)
-    if value < 0:
-        raise ValueError(f"{label} must be non-negative, got {value!r}")
-    return value
 
 
 def check(name, answer, expected, rtol=1e-6, atol=0.0) -> bool:
@@ -73,8 +66,8 @@ def check(name, answer, expected, rtol=1e-6, atol=0.0) -> bool:
     """
     name = _check_name(name)
     expected_arr = real_array("expected", expected)
-    rtol = _tolerance("rtol", rtol)
-    atol = _tolerance("atol", atol)
+    rtol = nonnegative_number("rtol", rtol)
+    atol = nonnegative_number("atol", atol)
     if answer is None or answer is Ellipsis:
         print(f"{name}: no answer yet (got {answer!r}). Replace the ... in the cell above with your value.")
         return False

@@ -45,7 +45,7 @@ from scipy.integrate import solve_ivp
 from sympy.calculus.euler import euler_equations
 from sympy.core.function import AppliedUndef
 
-from ._validation import positive_length, real_array, real_number
+from ._validation import nonnegative_number, positive_length, real_array, real_number
 
 __all__ = [
     "euler_lagrange_equations",
@@ -561,9 +561,7 @@ def newton_with_multiplier(
     v0 = real_array("v0", v0, shape=(d,))
     t_eval = check_time_grid("t_eval", t_eval)
     parameters = check_parameters("parameters", parameters)
-    stabilization = real_number("stabilization", stabilization)
-    if stabilization < 0:
-        raise ValueError(f"stabilization must be non-negative, got {stabilization!r}")
+    stabilization = nonnegative_number("stabilization", stabilization)
     rtol = check_tolerance("rtol", rtol)
     atol = check_tolerance("atol", atol)
 

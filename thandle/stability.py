@@ -10,7 +10,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._validation import body_axis, nonzero_number, positive_length, principal_moments_array, real_array, real_number
+from ._validation import body_axis, nonnegative_number, nonzero_number, positive_length, principal_moments_array, real_array, real_number
 from .bodies import moments_from_ratios
 
 # AxisStability (the record axis_stability returns) is importable but, as a result
@@ -44,9 +44,7 @@ def intermediate_axis_map(a, b, rtol: float = 1e-9) -> np.ndarray:
     >>> intermediate_axis_map([3, 3], [4, 3**0.5])
     array([2, 0])
     """
-    rtol = real_number("rtol", rtol)
-    if rtol < 0:
-        raise ValueError(f"rtol must be non-negative, got {rtol!r}")
+    rtol = nonnegative_number("rtol", rtol)
     moments = moments_from_ratios(a, b)
     order = np.argsort(moments, axis=0)
     ordered = np.take_along_axis(moments, order, axis=0)
@@ -83,9 +81,7 @@ class AxisStability:
         object.__setattr__(self, "axis", body_axis("axis", self.axis))
         if self.kind not in ("stable", "unstable", "degenerate"):
             raise ValueError(f"kind must be 'stable', 'unstable' or 'degenerate', got {self.kind!r}")
-        rate = real_number("rate", self.rate)
-        if rate < 0:
-            raise ValueError(f"rate must be non-negative, got {self.rate!r}")
+        rate = nonnegative_number("rate", self.rate)
         object.__setattr__(self, "rate", rate)
         object.__setattr__(self, "lambda_squared", real_number("lambda_squared", self.lambda_squared))
 
@@ -176,9 +172,7 @@ def axis_stability(I, axis: int, omega0: float = 1.0, rtol: float = 1e-9) -> Axi
     moments = principal_moments_array("I", I)
     k = body_axis("axis", axis)
     omega0 = nonzero_number("omega0", omega0)
-    rtol = real_number("rtol", rtol)
-    if rtol < 0:
-        raise ValueError(f"rtol must be non-negative, got {rtol!r}")
+    rtol = nonnegative_number("rtol", rtol)
     i, j = (m for m in range(3) if m != k - 1)
     Ik, Ii, Ij = moments[k - 1], moments[i], moments[j]
     lambda_squared = omega0**2 * (Ik - Ii) * (Ij - Ik) / (Ii * Ij)
