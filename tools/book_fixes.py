@@ -44,7 +44,36 @@ def _is_widget_script(script) -> bool:
     )
 
 
+#: Extensions that declare nothing about parallel builds, so Sphinx falls back to a serial
+#: read of the whole book. For the HTML builder each is safe: sphinx-multitoc-numbering
+#: swaps ``TocTreeCollector.assign_section_numbers`` (run in the main process after the
+#: read), sphinx-mathjax-offline only copies MathJax, and sphinx-jupyterbook-latex acts
+#: for the LaTeX builder only.
+UNDECLARED_PARALLEL_SAFE = ("sphinx_multitoc_numbering", "sphinx-mathjax-offline", "sphinx_jupyterbook_latex")
+
+
+def _merge_nothing(domain, docnames, otherdata) -> None:
+    return None
+
+
+def _declare_parallel_safe(app) -> None:
+    if app.builder.format != "html":
+        return
+    from sphinx_proof.domain import ProofDomain
+
+    # sphinx-proof 0.2 declares parallel reading safe but its domain keeps no data of its
+    # own (the proofs live in env.proof_list, merged by its env-merge-info handler), and
+    # Sphinx's base class refuses to merge: nothing to merge is the right answer.
+    ProofDomain.merge_domaindata = _merge_nothing
+    for name in UNDECLARED_PARALLEL_SAFE:
+        extension = app.extensions.get(name)
+        if extension is not None:
+            extension.parallel_read_safe = True
+            extension.parallel_write_safe = True
+
+
 def setup(app):
     # After myst-nb's own html-page-context handler, which adds the per-page scripts.
     app.connect("html-page-context", _fix_page, priority=900)
+    app.connect("builder-inited", _declare_parallel_safe)
     return {"parallel_read_safe": True, "parallel_write_safe": True}

@@ -100,9 +100,22 @@ def cell_times(notebook) -> list[dict]:
     return rows
 
 
-def execute_one(path: str, cwd: str, timeout, allow_errors: bool) -> dict:
-    """Worker: execute one notebook like myst-nb's cache mode; timing recorded apart."""
+_FORK_SERVER = None
+
+
+def execute_one(path: str, cwd: str, timeout, allow_errors: bool, fork: bool = True) -> dict:
+    """Worker: execute one notebook like myst-nb's cache mode; timing recorded apart.
+
+    With ``fork`` the kernel is forked from this worker's fork server (started on the
+    first call, see ``tools/kernel_forkserver.py``) instead of started from nothing.
+    """
+    global _FORK_SERVER
     import nbformat
+
+    if fork and _FORK_SERVER is None:
+        from kernel_forkserver import install
+
+        _FORK_SERVER = install()
     from jupyter_cache.executors.utils import single_nb_execution
 
     notebook = nbformat.read(path, as_version=4)

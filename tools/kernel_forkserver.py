@@ -1,0 +1,237 @@
+"""Start Jupyter kernels by forking a process that has already imported the heavy libraries.
+
+Every chapter's kernel imports the same libraries (NumPy, SciPy, SymPy, Matplotlib,
+IPython and ipykernel); a fresh ``python -m ipykernel_launcher`` pays about 0.5 s to
+start and its first cell 1-2 s more, each time, for each of the book's chapters. The
+fork server pays that once: it imports the libraries, then forks one child per kernel,
+and the child runs ``ipykernel_launcher`` exactly as the command line would (same
+argument list, environment and working directory, its own session as jupyter_client's
+launcher gives it). Only third-party libraries are imported beforehand, never
+``thandle`` or ``matplotlib.pyplot``: both register display hooks with the running
+IPython shell when imported, which must happen inside the kernel. ipykernel's
+application reads ``JPY_PARENT_PID`` when it is imported (a class default), so the child
+passes that one value on its command line instead.
+
+``tools/execute_chapters.py`` uses it through :func:`install`, which replaces the
+``launch_kernel`` that jupyter_client's local provisioner calls, in the executing
+worker process only. A command that is not ``<python> -m ipykernel_launcher ...`` with
+this very Python is launched the ordinary way.
+
+The protocol on the server's stdin/stdout: one JSON line ``{"argv", "env", "cwd"}`` per
+kernel, answered with one line holding the child's pid.
+"""
+
+from __future__ import annotations
+
+import json
+import multiprocessing.util
+import os
+import signal
+import subprocess
+import sys
+import time
+
+#: Imported by the server before it forks; each is imported by (nearly) every chapter.
+PRELOAD = (
+    "numpy",
+    "scipy.integrate",
+    "scipy.optimize",
+    "scipy.spatial.transform",
+    "scipy.special",
+    "scipy.linalg",
+    "sympy",
+    "mpmath",
+    "matplotlib",
+    "matplotlib.figure",
+    "matplotlib.backends.backend_agg",
+    "matplotlib.animation",
+    "IPython",
+    "IPython.display",
+    "ipykernel.kernelapp",
+    "ipykernel.ipkernel",
+    "myst_nb",
+)
+
+#: What ipykernel's ``init_gui_pylab`` sets before any user code runs; matplotlib reads it
+#: when it is imported, so the server sets it first, as the kernel would.
+INLINE_BACKEND = "module://matplotlib_inline.backend_inline"
+
+
+def _serve() -> None:
+    os.environ.setdefault("MPLBACKEND", INLINE_BACKEND)
+    import importlib
+
+    for name in PRELOAD:
+        importlib.import_module(name)
+    # Reap each kernel as it exits, so that its CPU time is counted as the server's (and,
+    # through the server, its caller's, as `time make book` reports it).
+    signal.signal(signal.SIGCHLD, _reap)
+    requests, replies = sys.stdin.buffer, sys.stdout.buffer
+    print("ready", file=sys.stdout, flush=True)
+    for line in requests:
+        request = json.loads(line)
+        # The pid is answered only once the child leads its own session: jupyter_client
+        # signals the kernel's process group, which must not be this one's.
+        session_ready, child_ready = os.pipe()
+        pid = os.fork()
+        if pid == 0:
+            os.close(session_ready)
+            _become_kernel(request, child_ready)
+        os.close(child_ready)
+        os.read(session_ready, 1)
+        os.close(session_ready)
+        replies.write(f"{pid}\n".encode())
+        replies.flush()
+    # stdin closed: the caller is done. Wait for the kernels still shutting down.
+    signal.signal(signal.SIGCHLD, signal.SIG_DFL)
+    while True:
+        try:
+            os.wait()
+        except ChildProcessError:
+            break
+
+
+def _reap(signum, frame) -> None:
+    while True:
+        try:
+            pid, _ = os.waitpid(-1, os.WNOHANG)
+        except ChildProcessError:
+            return
+        if pid == 0:
+            return
+
+
+def _become_kernel(request: dict, ready: int) -> None:
+    """In the forked child: become ``python -m ipykernel_launcher <args>``; never returns."""
+    import runpy
+
+    status = 1
+    try:
+        signal.signal(signal.SIGCHLD, signal.SIG_DFL)
+        os.setsid()
+        os.write(ready, b"s")
+        os.close(ready)
+        devnull = os.open(os.devnull, os.O_RDONLY)
+        os.dup2(devnull, 0)
+        os.dup2(2, 1)  # the protocol pipe is not the kernel's stdout
+        os.chdir(request["cwd"])
+        os.environ.clear()
+        os.environ.update(request["env"])
+        os.environ.setdefault("MPLBACKEND", INLINE_BACKEND)
+        sys.stdin = open(0, closefd=False)  # noqa: SIM115 - the process's own stdin
+        sys.stdout = open(1, "w", closefd=False)  # noqa: SIM115
+        parent = os.environ.get("JPY_PARENT_PID") or "0"
+        sys.argv = ["ipykernel_launcher", *request["argv"][3:], f"--IPKernelApp.parent_handle={parent}"]
+        sys.path[0] = request["cwd"]
+        runpy.run_module("ipykernel_launcher", run_name="__main__", alter_sys=True)
+        status = 0
+    except SystemExit as exit_:
+        status = exit_.code if isinstance(exit_.code, int) else 0
+    except BaseException:
+        import traceback
+
+        traceback.print_exc()
+    finally:
+        sys.stdout.flush()
+        sys.stderr.flush()
+        os._exit(status)
+
+
+class ForkedKernel:
+    """The part of :class:`subprocess.Popen` that jupyter_client's provisioner uses.
+
+    The kernel is not this process's child but the fork server's, which reaps it as soon
+    as it exits, so "alive" means "the pid still exists".
+    """
+
+    stdin = stdout = stderr = None
+
+    def __init__(self, pid: int) -> None:
+        self.pid = pid
+        self.returncode: int | None = None
+
+    def poll(self) -> int | None:
+        if self.returncode is None:
+            try:
+                os.kill(self.pid, 0)
+            except ProcessLookupError:
+                self.returncode = 0
+        return self.returncode
+
+    def wait(self, timeout: float | None = None) -> int:
+        deadline = None if timeout is None else time.monotonic() + timeout
+        while self.poll() is None:
+            if deadline is not None and time.monotonic() > deadline:
+                raise subprocess.TimeoutExpired("kernel", timeout)
+            time.sleep(0.02)
+        return self.returncode
+
+    def send_signal(self, signum: int) -> None:
+        if self.poll() is None:
+            os.kill(self.pid, signum)
+
+    def terminate(self) -> None:
+        self.send_signal(signal.SIGTERM)
+
+    def kill(self) -> None:
+        self.send_signal(signal.SIGKILL)
+
+
+class ForkServer:
+    """A running fork server (a child process of the caller)."""
+
+    def __init__(self) -> None:
+        self.process = subprocess.Popen(
+            [sys.executable, __file__, "--serve"], stdin=subprocess.PIPE, stdout=subprocess.PIPE
+        )
+        ready = self.process.stdout.readline()
+        if ready.strip() != b"ready":
+            raise RuntimeError(f"kernel fork server did not start (said {ready!r})")
+
+    def launch(self, argv: list[str], env: dict, cwd: str) -> ForkedKernel:
+        request = json.dumps({"argv": argv, "env": env, "cwd": cwd}) + "\n"
+        self.process.stdin.write(request.encode())
+        self.process.stdin.flush()
+        return ForkedKernel(int(self.process.stdout.readline()))
+
+    def close(self) -> None:
+        self.process.stdin.close()
+        self.process.wait()
+
+
+def forkable(argv: list[str]) -> bool:
+    """True for ``<this python> -m ipykernel_launcher ...``, the command the server can fork."""
+    return (
+        len(argv) >= 3
+        and os.path.realpath(argv[0]) == os.path.realpath(sys.executable)
+        and argv[1:3] == ["-m", "ipykernel_launcher"]
+    )
+
+
+def install() -> ForkServer:
+    """Start a fork server and route jupyter_client's local kernel launches through it."""
+    from jupyter_client.provisioning import local_provisioner
+
+    server = ForkServer()
+    # A pool worker leaves by os._exit, past atexit: a multiprocessing finalizer closes the
+    # server there, so no server outlives its caller.
+    multiprocessing.util.Finalize(server, server.close, exitpriority=10)
+    ordinary = local_provisioner.launch_kernel
+
+    def launch_kernel(cmd, stdin=None, stdout=None, stderr=None, env=None, independent=False, cwd=None, **kw):
+        if not forkable(cmd) or stdin or stdout or stderr or independent:
+            return ordinary(
+                cmd, stdin=stdin, stdout=stdout, stderr=stderr, env=env, independent=independent, cwd=cwd, **kw
+            )
+        env = dict(os.environ if env is None else env)
+        # jupyter_client's launcher names the launching process; the kernel's parent is the
+        # server (ipykernel exits when its parent is gone).
+        env["JPY_PARENT_PID"] = str(server.process.pid)
+        return server.launch(list(cmd), env, str(cwd or os.getcwd()))
+
+    local_provisioner.launch_kernel = launch_kernel
+    return server
+
+
+if __name__ == "__main__" and sys.argv[1:] == ["--serve"]:
+    _serve()
