@@ -3,9 +3,13 @@ r"""The book's default T-handle: real dimensions and a real material.
 :data:`BOOK_HANDLE` is a small steel T-handle: stem and crossbar of radius
 1 cm, a stem 3 cm high and a crossbar 4 cm long, of steel of density
 7850 kg/m^3, so its mass comes out in kg and its moments in kg m^2. It has the
-proportions R1 : H1 : R2 : H2 = 1 : 3 : 1 : 4 of the source notes' handle,
-which the later chapters use in units of the radius (``THandle(1, 3, 1, 4)``,
-unit density; the constructor's own defaults are unchanged).
+proportions R1 : H1 : R2 : H2 = 1 : 3 : 1 : 4 of the source notes' handle.
+Every chapter that gives the handle's mass, moments, energies or angular
+momenta uses it, in SI units; the chapters that work with the shape alone
+(the (a, b) map of the geometry chapter, the explorer, the symbolic
+integrals) measure lengths in units of the radius, as
+``THandle.from_ratios(3, 4)`` does (the constructor's own defaults are
+unchanged).
 
 Only the proportions matter for the motion: scaling every length by ``s`` and
 the density by ``k`` multiplies all three moments by ``k s^5``, and Euler's
