@@ -33,11 +33,12 @@ $(EXPLORER_DATA): $(STAMP) tools/write_explorer_data.py $(wildcard explorer/*.mj
 # notebooks are cached in _build/.jupyter_cache. tools/execute_chapters.py first
 # executes every stale chapter on $(JOBS) cores (as myst-nb's cache mode would) and
 # drops a chapter's cached run only when a thandle module it imports changed
-# (tools/chapter_deps.py), so the Sphinx build itself executes nothing.
+# (tools/chapter_deps.py), so the Sphinx build itself executes nothing; it then reads
+# and writes the pages on $(JOBS) cores (tools/jupyter_book_jobs.py).
 book: $(STAMP) $(ASSETS) $(EXPLORER_DATA)
 	@mkdir -p _build
 	$(BIN)/python tools/execute_chapters.py --jobs $(JOBS)
-	$(BIN)/jupyter-book build --warningiserror --nitpick --keep-going --quiet .
+	$(BIN)/python tools/jupyter_book_jobs.py $(JOBS) build --warningiserror --nitpick --keep-going --quiet .
 	@echo "The book: $(CURDIR)/$(HTML)/index.html"
 
 # The whole book as one PDF (Jupyter Book's LaTeX builder, XeLaTeX; needs Debian's TeX

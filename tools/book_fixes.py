@@ -9,6 +9,10 @@
   (cell tag ``remove-output``: a slider without a kernel would be a dead control), but
   myst-nb still embeds the widget state and the widget manager. On a page that shows
   no widget view they do nothing except fetch the manager's fonts, so they are dropped.
+- Three extensions say nothing about parallel builds and sphinx-proof's domain cannot
+  merge, so ``sphinx-build -j`` (``tools/jupyter_book_jobs.py``) would read serially or
+  fail; for the HTML builder they are declared safe and the merge does nothing (see
+  :data:`UNDECLARED_PARALLEL_SAFE`). The pages are byte for byte those of a serial build.
 """
 
 from __future__ import annotations

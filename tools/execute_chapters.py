@@ -7,8 +7,10 @@ myst-nb's ``execute_notebooks: cache`` mode would (jupyter-cache 1.0.1's
 overrides honoured) and stores the result exactly as myst-nb does
 (``cache_notebook_bundle`` of the executed notebook under the notebook's project
 record), so the Sphinx build then finds every notebook cached ("Using cached
-notebook") and executes nothing. The difference is only that the chapters run on
-``--jobs`` cores at once instead of one after another inside Sphinx.
+notebook") and executes nothing. The differences: the chapters run on ``--jobs`` cores
+at once instead of one after another inside Sphinx, and each kernel is forked from a
+server that has already imported NumPy, SciPy, SymPy, Matplotlib and ipykernel
+(``tools/kernel_forkserver.py``; ``--no-fork`` starts every kernel from nothing).
 
 Invalidation is per chapter (see ``tools/chapter_deps.py``): a chapter's cache record
 is dropped when the hash of the ``thandle`` modules it imports (directly or
@@ -145,6 +147,9 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--jobs", "-j", type=int, default=int(os.environ.get("JOBS", os.cpu_count() or 1)))
     parser.add_argument("--force", action="store_true", help="execute every chapter, cached or not")
     parser.add_argument(
+        "--no-fork", dest="fork", action="store_false", help="start each kernel from nothing, not forked"
+    )
+    parser.add_argument(
         "chapters", nargs="*", help="chapters to consider (default: every notebook of _toc.yml)"
     )
     args = parser.parse_args(argv)
@@ -221,9 +226,10 @@ def main(argv: list[str] | None = None) -> int:
         futures = {}
         for path in stale:
             cwd = str(path.parent)
-            futures[pool.submit(execute_one, str(path), cwd, config["timeout"], config["allow_errors"])] = (
-                path
+            job = pool.submit(
+                execute_one, str(path), cwd, config["timeout"], config["allow_errors"], args.fork
             )
+            futures[job] = path
         for future in as_completed(futures):
             path = futures[future]
             chapter = str(path.relative_to(ROOT))

@@ -221,7 +221,14 @@ def install() -> ForkServer:
     def launch_kernel(cmd, stdin=None, stdout=None, stderr=None, env=None, independent=False, cwd=None, **kw):
         if not forkable(cmd) or stdin or stdout or stderr or independent:
             return ordinary(
-                cmd, stdin=stdin, stdout=stdout, stderr=stderr, env=env, independent=independent, cwd=cwd, **kw
+                cmd,
+                stdin=stdin,
+                stdout=stdout,
+                stderr=stderr,
+                env=env,
+                independent=independent,
+                cwd=cwd,
+                **kw,
             )
         env = dict(os.environ if env is None else env)
         # jupyter_client's launcher names the launching process; the kernel's parent is the

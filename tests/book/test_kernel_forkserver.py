@@ -1,0 +1,107 @@
+"""tools/kernel_forkserver.py: a forked kernel runs a notebook as a fresh one would.
+
+The executions run in a subprocess: installing the fork server replaces jupyter_client's
+kernel launcher for the whole process, and nbval's kernels in this pytest worker must
+stay ordinary ones.
+"""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import nbformat
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+TOOLS = ROOT / "tools"
+sys.path.insert(0, str(TOOLS))
+
+from kernel_forkserver import forkable  # noqa: E402
+
+# What the kernel reports about itself: its session, folder and import path,
+# whether the libraries the server must not import are still unimported, and a figure
+# shown by the inline backend.
+PROBE_CELLS = [
+    "import os, sys\n"
+    "print(sorted(m for m in ('thandle', 'matplotlib.pyplot') if m in sys.modules))\n"
+    "print(os.getsid(0) == os.getpid(), os.path.basename(os.getcwd()))\n"
+    "print(sys.path)\n"
+    "print(os.environ['MPLBACKEND'])",
+    "import numpy as np\nimport matplotlib.pyplot as plt\n"
+    "fig, ax = plt.subplots()\nax.plot(np.arange(3))\nprint(round(float(np.pi), 6))",
+    "from thandle import THandle\nprint(THandle(1.0, 3.0, 1.0, 4.0).intermediate_axis())",
+]
+
+RUNNER = """
+import json, sys
+sys.path.insert(0, {tools!r})
+import execute_chapters
+results = {{}}
+for fork in (False, True, True):
+    outcome = execute_chapters.execute_one({path!r}, {cwd!r}, 120, False, fork=fork)
+    cells = [] if outcome["notebook"] is None else outcome["notebook"].cells
+    results.setdefault(str(fork), []).append({{
+        "error": outcome["error"],
+        "outputs": [[(o["output_type"], o.get("text", ""), sorted(o.get("data", {{}})))
+                     for o in cell.get("outputs", [])] for cell in cells],
+    }})
+server = execute_chapters._FORK_SERVER
+results["server_pid"] = None if server is None else server.process.pid
+print(json.dumps(results))
+"""
+
+
+def _run(tmp_path, cells):
+    folder = tmp_path / "chapter-folder"
+    folder.mkdir()
+    notebook = nbformat.v4.new_notebook()
+    notebook.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3", "language": "python"}
+    notebook.cells = [nbformat.v4.new_code_cell(source) for source in cells]
+    path = folder / "probe.ipynb"
+    nbformat.write(notebook, path)
+    script = RUNNER.format(tools=str(TOOLS), path=str(path), cwd=str(folder))
+    done = subprocess.run(
+        [sys.executable, "-c", script], capture_output=True, text=True, timeout=300, cwd=ROOT, check=False
+    )
+    assert done.returncode == 0, done.stderr[-3000:]
+    return json.loads(done.stdout.strip().splitlines()[-1])
+
+
+def test_a_forked_kernel_shows_what_a_fresh_kernel_shows(tmp_path):
+    results = _run(tmp_path, PROBE_CELLS)
+    fresh, forked = results["False"][0], results["True"]
+    assert fresh["error"] is None and all(run["error"] is None for run in forked)
+    # Twice from the same server: the second fork starts from the same state as the first.
+    assert forked[0]["outputs"] == forked[1]["outputs"] == fresh["outputs"]
+    first, figure, handle = fresh["outputs"]
+    # Neither thandle nor pyplot was imported before the first cell (both hook into the shell).
+    said = first[0][1].splitlines()
+    assert (
+        said[:2] == ["[]", "True chapter-folder"] and said[3] == "module://matplotlib_inline.backend_inline"
+    )
+    assert str(TOOLS) not in said[2]  # the server's own folder is not on the kernel's path
+    assert ["display_data", "", ["image/png", "text/plain"]] in figure, figure
+    assert handle == [["stream", "2\n", []]]
+    assert results["server_pid"] is not None
+
+
+def test_a_failing_cell_is_reported_by_a_forked_kernel(tmp_path):
+    results = _run(tmp_path, ["x = 1", "raise ValueError('the probe fails here')"])
+    for run in (results["False"][0], *results["True"]):
+        assert run["error"] is not None and "the probe fails here" in run["error"]
+
+
+@pytest.mark.parametrize(
+    ("argv", "expected"),
+    [
+        ([sys.executable, "-m", "ipykernel_launcher", "-f", "k.json"], True),
+        (["/usr/bin/python3-other", "-m", "ipykernel_launcher", "-f", "k.json"], False),
+        ([sys.executable, "-m", "some_other_kernel", "-f", "k.json"], False),
+        ([sys.executable], False),
+    ],
+)
+def test_only_this_pythons_ipykernel_is_forked(argv, expected):
+    assert forkable(argv) is expected

@@ -1,0 +1,29 @@
+"""``jupyter-book`` with Sphinx's parallel jobs: ``jupyter_book_jobs.py N build ...``.
+
+Jupyter Book 1's command line always builds with one Sphinx process; its own
+``build_sphinx`` takes ``jobs`` but the command never passes it. This runs the same
+command with ``jobs=N`` (Sphinx's ``-j N``: pages are read and written by N processes).
+Every extension of the book is safe for that once ``tools/book_fixes.py`` has declared
+the three that say nothing; the pages come out byte for byte as from a serial build.
+"""
+
+from __future__ import annotations
+
+import functools
+import sys
+
+
+def main(argv: list[str]) -> int:
+    if not argv or not argv[0].isdigit() or int(argv[0]) < 1:
+        print("usage: jupyter_book_jobs.py JOBS <jupyter-book arguments>", file=sys.stderr)
+        return 2
+    import jupyter_book.sphinx as book_sphinx
+    from jupyter_book.cli.main import main as command
+
+    # The build command imports build_sphinx from jupyter_book.sphinx when it runs.
+    book_sphinx.build_sphinx = functools.partial(book_sphinx.build_sphinx, jobs=int(argv[0]))
+    return command(args=argv[1:], prog_name="jupyter-book", standalone_mode=True)
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
