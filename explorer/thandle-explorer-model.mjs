@@ -4,7 +4,7 @@
 // browser and Python agree to rounding (tests/js/*.test.mjs with fixtures written by
 // Python, and tests/book/test_static_explorer.py in a real browser):
 //
-//   momentsFromRatios        thandle.bodies.moments_from_ratios (times pi R^5 / 12, density 1)
+//   momentsFromRatios        thandle.bodies.moments_from_ratios (times pi mu R^5 / 12: steel, R in cm)
 //   intermediateAxisCode     thandle.stability.intermediate_axis_map
 //   axisStability            thandle.stability.axis_stability
 //   flipIntervalEstimate     thandle.flip.flip_interval_estimate
@@ -21,8 +21,9 @@
 // with the ascending Landen transformation of thandle.euler near m = 1; K(m) is the AGM,
 // K = pi / (2 AGM(1, sqrt(1 - m))); the incomplete integral F(phi|m) is Carlson's R_F.
 //
-// Constants that Python owns (the slider ranges, the tolerance for equal moments, the
-// window of the omega(t) view, the number of curves and points) are not written here:
+// Constants that Python owns (the slider ranges, the material and its density, the unit
+// of the radius, the tolerance for equal moments, the window of the omega(t) view, the
+// number of curves and points) are not written here:
 // they come in `config`, which tools/write_explorer_data.py writes from thandle itself.
 //
 // This module touches no DOM, so node's test runner imports it as it is.
@@ -332,14 +333,18 @@ export function polhodePeriod(moments, w0) {
 // ------------------------------------------------------------------------------------
 // the body: moments, intermediate axis, stability
 
-/** Principal moments of THandle.from_ratios(a, b, R) with density 1 (kg m^2). */
-export function momentsFromRatios(a, b, R = 1.0) {
+/** Principal moments (kg m^2) and mass (kg) of the explorer's handle of ratios a, b and
+ *  radius R in the slider's unit (explorer_model._body_views: steel, R in cm). */
+export function momentsFromRatios(config, a, b, R) {
   const common = a ** 4 + 4 * a ** 3 * b + 3 * a ** 2 * (4 * b + 1);
   const i1 = (common + a * b * (b ** 2 + 18) + b ** 2 * (b ** 2 + 3)) / (a + b);
   const i2 = (common + 21 * a * b + 6 * b ** 2) / (a + b);
   const i3 = 6 * a + b ** 3 + 3 * b;
-  const scale = (Math.PI * R ** 5) / 12;
-  return { reduced: [i1, i2, i3], moments: [i1 * scale, i2 * scale, i3 * scale] };
+  const r = R * config.length_unit; // m
+  // products, not powers, as in Python: the same rounding on both sides
+  const scale = (config.density * Math.PI * (r * r * r * r * r)) / 12;
+  const mass = config.density * Math.PI * (r * r * r) * (a + b);
+  return { reduced: [i1, i2, i3], moments: [i1 * scale, i2 * scale, i3 * scale], mass };
 }
 
 /** 1, 2 or 3 for the intermediate axis; 0 where two moments are equal (intermediate_axis_map). */
@@ -522,7 +527,7 @@ export function checkParams(config, params) {
 
 /** What the explorer shows that depends on the body alone (explorer_model._body_views). */
 export function bodyViews(config, a, b, R) {
-  const { reduced, moments } = momentsFromRatios(a, b, R);
+  const { reduced, moments, mass } = momentsFromRatios(config, a, b, R);
   const code = intermediateAxisCode(reduced, config.rtol);
   let equalPair = null;
   if (code === 0) {
@@ -539,7 +544,7 @@ export function bodyViews(config, a, b, R) {
     point[k] = Math.sqrt(I);
     return point;
   });
-  return { a, b, R, moments, intermediate: code || null, equalPair, family, separatrices: seps, fixedPoints };
+  return { a, b, R, mass, moments, intermediate: code || null, equalPair, family, separatrices: seps, fixedPoints };
 }
 
 /** The motion after spinning `body` about `axis` with tip `epsilon` (explorer_model.motion_views). */
@@ -650,8 +655,9 @@ export function summaryLines(config, views) {
   const { body, motion } = views;
   const [I1, I2, I3] = body.moments;
   const lines = [
-    `Handle: R1 = R2 = ${formatG(body.R, 3)} m, H1 = ${formatG(body.a * body.R, 3)} m, H2 = ${formatG(body.b * body.R, 3)} m ` +
-      `(a = ${formatG(body.a, 3)}, b = ${formatG(body.b, 3)})`,
+    `Handle: ${config.material}, R1 = R2 = ${formatG(body.R, 3)} cm, H1 = ${formatG(body.a * body.R, 3)} cm, ` +
+      `H2 = ${formatG(body.b * body.R, 3)} cm (a = ${formatG(body.a, 3)}, b = ${formatG(body.b, 3)}), ` +
+      `mass ${formatG(1000 * body.mass, 4)} g`,
     `Moments: I1 = ${formatG(I1, 4)}, I2 = ${formatG(I2, 4)}, I3 = ${formatG(I3, 4)} kg m^2`,
   ];
   if (body.intermediate === null) {
@@ -676,7 +682,9 @@ export function summaryLines(config, views) {
       );
     }
   }
-  const head = `Spin about x${motion.axis}, tipped by epsilon = ${formatG(motion.epsilon, 3)} towards x${motion.toward}: `;
+  const head =
+    `Spin about x${motion.axis} at ${formatG(motion.spin, 3)} rad/s, tipped by epsilon = ${formatG(motion.epsilon, 3)} ` +
+    `towards x${motion.toward}: `;
   if (motion.kind === "unstable") {
     lines.push(`${head}unstable, the tip grows at ${formatG(motion.growthRate, 4)} 1/s.`);
     lines.push(
@@ -710,6 +718,7 @@ export function makeApi(config) {
       if (v.error) return { error: v.error };
       return {
         moments: [...v.body.moments],
+        mass: v.body.mass,
         intermediate: v.body.intermediate ?? 0,
         kind: v.motion.kind,
         period: v.motion.period,
@@ -737,7 +746,7 @@ export function makeApi(config) {
       const bad = values.findIndex((x) => !Number.isFinite(x));
       if (bad >= 0) return { error: `times must be finite numbers, got ${String(times[bad])} at index ${bad}` };
       const { a, b, R, axis, epsilon } = checked.values;
-      const { moments } = momentsFromRatios(a, b, R);
+      const { moments } = momentsFromRatios(config, a, b, R);
       const toward = towardAxis(moments, axis);
       const omega0 = [0.0, 0.0, 0.0];
       omega0[axis - 1] = config.spin;

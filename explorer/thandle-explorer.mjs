@@ -8,7 +8,8 @@
 //
 // The page's API, for tests and instructors' pages:
 //   window.thandleExplorer.views({a, b, R, axis, epsilon})
-//     -> {moments: [I1, I2, I3], intermediate: 1|2|3 (0 where two moments are equal),
+//     (a, b = H1/R, H2/R; R in cm, the handle is steel)
+//     -> {moments: [I1, I2, I3] (kg m^2), mass (kg), intermediate: 1|2|3 (0 where two moments are equal),
 //         kind: "unstable"|"stable"|"degenerate", period, flipInterval, ...}
 //        (Infinity for an infinite period, null where Python has None), or {error}
 //   window.thandleExplorer.omega({a, b, R, axis, epsilon}, times) -> [[w1, w2, w3], ...] or {error}
@@ -22,11 +23,11 @@ const COLORS = DATA.colors.axes;
 const BLACK = DATA.colors.palette.black;
 const SKY = DATA.colors.palette.sky;
 const LIMITS = model.ranges(DATA);
-const LABELS = { a: "a = H1/R", b: "b = H2/R", R: "R (m)", epsilon: "tip \u03b5" };
+const LABELS = { a: "a = H1/R", b: "b = H2/R", R: "R (cm)", epsilon: "tip \u03b5" };
 const HELP = {
   a: "stem height over radius",
   b: "crossbar length over radius",
-  R: "radius of both cylinders, in metres",
+  R: "radius of both cylinders, in centimetres (the handle is steel)",
   epsilon: "tip of the initial spin towards the other axis with the larger moment",
 };
 const FONT = "12px system-ui, -apple-system, 'Segoe UI', Roboto, sans-serif";

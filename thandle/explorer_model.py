@@ -1,11 +1,14 @@
 r"""What the explorer shows, computed from its slider values (no matplotlib, no widgets).
 
-The explorer of :mod:`thandle.widgets` lets a reader choose a T-handle with equal
-radii, ``R1 = R2 = R``, stem height ``H1 = a R`` and crossbar length ``H2 = b R``
-(:meth:`thandle.THandle.from_ratios`, uniform density 1), the body axis it is
-spun about, and a small tip :math:`\varepsilon` of the initial spin towards a
-second axis. :func:`explorer_views` turns those values into the data of every
-view, and :func:`summary_lines` into the text beside them:
+The explorer of :mod:`thandle.widgets` lets a reader choose a steel T-handle with
+equal radii, ``R1 = R2 = R``, stem height ``H1 = a R`` and crossbar length ``H2 = b R``
+(:meth:`thandle.THandle.from_ratios` with the density
+:data:`thandle.book.STEEL_DENSITY`), the body axis it is spun about, and a small
+tip :math:`\varepsilon` of the initial spin towards a second axis. Its sliders are
+the ratios ``a`` and ``b`` and the radius ``R`` in centimetres; at the starting
+values it is the book's handle :data:`thandle.book.BOOK_HANDLE`.
+:func:`explorer_views` turns those values into the data of every view, and
+:func:`summary_lines` into the text beside them:
 
 * the three principal moments and which axis is intermediate
   (:func:`thandle.bodies.moments_from_ratios`, :func:`thandle.stability.intermediate_axis_map`);
@@ -22,16 +25,22 @@ with the larger moment (for the intermediate axis this is
 ``t = 0``, so when ``k`` is the intermediate axis the flips (sign changes of
 :math:`\omega_k`) come at half-integer multiples of the flip interval.
 
+The motion depends only on the ratios and on the spin: the radius and the density
+multiply all three moments by one factor, which cancels from Euler's equations,
+so moving ``R`` changes the moments and the mass but no time.
+
 The ellipsoid view is drawn in the scale-free coordinates
 :math:`\mathbf J / \sqrt{2T}`, in which the energy ellipsoid is
 :math:`\sum_k J_k^2 / I_k = 1` for every initial spin: the polhode family depends
 only on the body and is cached, so changing the axis or the tip recomputes only
-the motion. Units: lengths in m, density 1 kg/m^3, moments in kg m^2, time in s,
-omega in rad/s.
+the motion. Units: the radius R in cm (the slider's unit), everything else in SI:
+mass in kg (the text says g), moments in kg m^2, time in s, omega in rad/s.
 
 Examples
 --------
->>> views = explorer_views(a=3.0, b=4.0, axis=2, epsilon=0.01)
+>>> views = explorer_views(a=3.0, b=4.0, R=1.0, axis=2, epsilon=0.01)   # R in cm
+>>> round(views.body.mass, 4)                                           # kg
+0.1726
 >>> views.body.intermediate, views.motion.kind
 (2, 'unstable')
 >>> round(views.motion.flip_interval, 4), views.motion.flip_times[:2].round(4)
@@ -49,6 +58,7 @@ import numpy as np
 from ._moments import EQUAL_MOMENTS_RTOL
 from ._validation import body_axis, fraction, nonzero_number, positive_number
 from .bodies import moments_from_ratios
+from .book import STEEL_DENSITY
 from .euler import _polhode_period, _torque_free_exact
 from .flip import _flip_interval_estimate, _perturbed_spin
 from .polhode import fixed_points, polhode_family, separatrices
@@ -65,7 +75,7 @@ __all__ = [
 ]
 
 #: Slider ranges of the explorer: (min, max, step, initial value). a and b span the
-#: window of the region map; epsilon is set by its base-10 logarithm.
+#: window of the region map; R is in centimetres; epsilon is set by its base-10 logarithm.
 SLIDERS = {
     "a": (0.2, 10.0, 0.05, 3.0),
     "b": (0.2, 10.0, 0.05, 4.0),
@@ -77,6 +87,9 @@ SLIDERS = {
 #: :func:`thandle.stability.intermediate_axis_map`, so the marker and the map agree).
 RTOL = EQUAL_MOMENTS_RTOL
 
+_DENSITY = STEEL_DENSITY  # kg/m^3: the explorer's handle is of steel
+_MATERIAL = "steel"
+_CM = 0.01  # m per cm: the radius slider is in centimetres
 _SPIN = 1.0  # rad/s: Euler's equations are homogeneous, so time simply scales as 1/spin
 _PER_REGIME = 3
 _CURVE_POINTS = 120
@@ -99,7 +112,9 @@ class BodyViews:
     Attributes
     ----------
     a, b, R : float
-        H1 / R, H2 / R and the radius R (m).
+        H1 / R, H2 / R and the radius R (cm).
+    mass : float
+        Mass of the steel handle (kg).
     moments : ndarray, shape (3,)
         Principal moments I1, I2, I3 about the centre of mass (kg m^2).
     intermediate : int or None
@@ -119,6 +134,7 @@ class BodyViews:
     a: float
     b: float
     R: float
+    mass: float
     moments: np.ndarray
     intermediate: int | None
     equal_pair: tuple[int, int] | None
@@ -191,8 +207,12 @@ class ExplorerViews:
 
 @lru_cache(maxsize=512)
 def _body_views(a: float, b: float, R: float) -> BodyViews:
-    scale = math.pi * R**5 / 12  # moments_from_ratios is in units of pi rho R^5 / 12, rho = 1
+    r = R * _CM  # m
+    # moments_from_ratios is in units of pi mu R^5 / 12; products, not powers, so that the
+    # JavaScript port (explorer/thandle-explorer-model.mjs) rounds the same way
+    scale = _DENSITY * math.pi * (r * r * r * r * r) / 12
     moments = moments_from_ratios(a, b) * scale
+    mass = _DENSITY * math.pi * (r * r * r) * (a + b)  # mu pi R^2 (H1 + H2)
     code = int(intermediate_axis_map(a, b, rtol=RTOL))
     equal_pair = None
     if code == 0:
@@ -215,6 +235,7 @@ def _body_views(a: float, b: float, R: float) -> BodyViews:
         a=a,
         b=b,
         R=R,
+        mass=mass,
         moments=_frozen(moments),
         intermediate=code or None,
         equal_pair=equal_pair,
@@ -226,14 +247,14 @@ def _body_views(a: float, b: float, R: float) -> BodyViews:
 
 
 def body_views(a, b, R=1.0) -> BodyViews:
-    """The body's part of the views for the handle ``THandle.from_ratios(a, b, R)``; cached.
+    """The body's part of the views for the steel handle of ratios ``a``, ``b`` and radius ``R`` cm; cached.
 
     Parameters
     ----------
     a, b : float
         H1 / R and H2 / R, positive.
     R : float, optional
-        Radius of both cylinders (m), positive.
+        Radius of both cylinders (cm), positive.
 
     Returns
     -------
@@ -241,9 +262,9 @@ def body_views(a, b, R=1.0) -> BodyViews:
 
     Examples
     --------
-    >>> from thandle import THandle
-    >>> body = body_views(3, 4)
-    >>> np.allclose(body.moments, THandle(1, 3, 1, 4).principal_moments())
+    >>> from thandle.book import BOOK_HANDLE
+    >>> body = body_views(3, 4)                     # R = 1 cm: the book's steel handle
+    >>> bool(np.allclose(body.moments, BOOK_HANDLE.principal_moments(), rtol=1e-12, atol=0.0))
     True
     >>> body_views(3, 3**0.5).equal_pair    # b = sqrt(3): I1 = I2
     (1, 2)
@@ -333,7 +354,7 @@ def explorer_views(
     a, b : float, optional
         H1 / R and H2 / R, positive.
     R : float, optional
-        Radius of both cylinders (m), positive.
+        Radius of both cylinders (cm), positive.
     axis : {1, 2, 3}, optional
         The body axis spun about.
     epsilon : float, optional
@@ -362,9 +383,11 @@ def _time(seconds: float) -> str:
 
 
 def summary_lines(views) -> list[str]:
-    """The explorer's text: the moments, the intermediate axis and what the motion does.
+    """The explorer's text: the handle, its moments, the intermediate axis and what the motion does.
 
-    A handle with two equal moments gets an explanation instead of a flip time.
+    The handle is given as the reader set it, in centimetres and grams (its moments in
+    kg m^2); the spin rate is stated, since the times scale as 1/spin. A handle with two
+    equal moments gets an explanation instead of a flip time.
 
     Parameters
     ----------
@@ -378,10 +401,20 @@ def summary_lines(views) -> list[str]:
     --------
     >>> for line in summary_lines(explorer_views(3, 4, axis=2, epsilon=0.01)):
     ...     print(line)
-    Handle: R1 = R2 = 1 m, H1 = 3 m, H2 = 4 m (a = 3, b = 4)
-    Moments: I1 = 62.98, I2 = 49.37, I3 = 24.61 kg m^2
+    Handle: steel, R1 = R2 = 1 cm, H1 = 3 cm, H2 = 4 cm (a = 3, b = 4), mass 172.6 g
+    Moments: I1 = 4.944e-05, I2 = 3.875e-05, I3 = 1.932e-05 kg m^2
     Intermediate axis: x2
-    Spin about x2, tipped by epsilon = 0.01 towards x1: unstable, the tip grows at 0.4663 1/s.
+    Spin about x2 at 1 rad/s, tipped by epsilon = 0.01 towards x1: unstable, the tip grows at 0.4663 1/s.
+    It flips: omega_2 changes sign every 24.23 s (exact); predicted (2/lambda) ln(C/epsilon) = 24.23 s.
+
+    Twice the radius: 32 times the moments, eight times the mass, the same flips.
+
+    >>> for line in summary_lines(explorer_views(3, 4, R=2.0, axis=2, epsilon=0.01)):
+    ...     print(line)
+    Handle: steel, R1 = R2 = 2 cm, H1 = 6 cm, H2 = 8 cm (a = 3, b = 4), mass 1381 g
+    Moments: I1 = 0.001582, I2 = 0.00124, I3 = 0.0006182 kg m^2
+    Intermediate axis: x2
+    Spin about x2 at 1 rad/s, tipped by epsilon = 0.01 towards x1: unstable, the tip grows at 0.4663 1/s.
     It flips: omega_2 changes sign every 24.23 s (exact); predicted (2/lambda) ln(C/epsilon) = 24.23 s.
     """
     if not isinstance(views, ExplorerViews):
@@ -389,8 +422,8 @@ def summary_lines(views) -> list[str]:
     body, motion = views.body, views.motion
     I1, I2, I3 = body.moments
     lines = [
-        f"Handle: R1 = R2 = {body.R:.3g} m, H1 = {body.a * body.R:.3g} m, H2 = {body.b * body.R:.3g} m "
-        f"(a = {body.a:.3g}, b = {body.b:.3g})",
+        f"Handle: {_MATERIAL}, R1 = R2 = {body.R:.3g} cm, H1 = {body.a * body.R:.3g} cm, "
+        f"H2 = {body.b * body.R:.3g} cm (a = {body.a:.3g}, b = {body.b:.3g}), mass {1000 * body.mass:.4g} g",
         f"Moments: I1 = {I1:.4g}, I2 = {I2:.4g}, I3 = {I3:.4g} kg m^2",
     ]
     if body.intermediate is None:
@@ -413,7 +446,10 @@ def summary_lines(views) -> list[str]:
                 f"Near a boundary of the map: I{i} and I{j} differ by only {100 * gaps[close]:.2g} %, "
                 "so any wobble grows slowly and flips are far apart."
             )
-    head = f"Spin about x{motion.axis}, tipped by epsilon = {motion.epsilon:.3g} towards x{motion.toward}: "
+    head = (
+        f"Spin about x{motion.axis} at {motion.spin:.3g} rad/s, tipped by epsilon = {motion.epsilon:.3g} "
+        f"towards x{motion.toward}: "
+    )
     if motion.kind == "unstable":
         lines.append(head + f"unstable, the tip grows at {motion.growth_rate:.4g} 1/s.")
         lines.append(

@@ -102,12 +102,15 @@ def _check(name: str, value, low: float, high: float) -> float:
 class Explorer:
     """Sliders for a, b, R, the spin axis and the tip, and the views they update together.
 
+    The handle is of steel (:data:`thandle.book.STEEL_DENSITY`); at the starting values
+    it is the book's handle :data:`thandle.book.BOOK_HANDLE`.
+
     Parameters
     ----------
     a, b : float, optional
         Initial H1 / R and H2 / R, within :data:`thandle.explorer_model.SLIDERS`.
     R : float, optional
-        Initial radius of both cylinders (m).
+        Initial radius of both cylinders (cm).
     axis : {1, 2, 3}, optional
         Initial axis spun about.
     epsilon : float, optional
@@ -133,6 +136,8 @@ class Explorer:
     >>> ex = Explorer(axis=1)
     >>> ex.views.motion.kind
     'stable'
+    >>> ex.sliders["R"].description, ex.summary.value.count("cm")   # the radius in centimetres
+    ('R (cm)', 3)
     >>> Explorer(a=0.0)
     Traceback (most recent call last):
     ...
@@ -160,7 +165,7 @@ class Explorer:
             raise ValueError(f"dpi must be an integer from 30 to 200, got {dpi!r}")
 
         style = {"description_width": "initial"}
-        labels = {"a": "a = H1/R", "b": "b = H2/R", "R": "R (m)"}
+        labels = {"a": "a = H1/R", "b": "b = H2/R", "R": "R (cm)"}
         self.sliders = {
             name: widgets.FloatSlider(
                 value=values[name],

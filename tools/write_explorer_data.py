@@ -4,8 +4,9 @@ The no-kernel explorer of the explorer chapter (explorer/thandle-explorer-*.mjs)
 its views in the page, from the formulas of thandle. What it must not type in by hand
 comes from here, computed by the package when the book is built:
 
-- ``thandle-explorer-data.mjs``: the slider ranges, the tolerance for equal moments and
-  the other constants of :mod:`thandle.explorer_model`, the book's axis colours, and
+- ``thandle-explorer-data.mjs``: the slider ranges, the material, its density and the unit
+  of the radius slider, the tolerance for equal moments and the other constants of
+  :mod:`thandle.explorer_model`, the book's axis colours, and
   where the region map's axes sit in its image;
 - ``thandle-explorer-map.png``: the (a, b) region map without a marker, rendered by
   :func:`thandle.plotting.explorer.region_background` (the live explorer's own map);
@@ -47,6 +48,9 @@ def config() -> dict:
     return {
         "sliders": {name: list(values) for name, values in explorer_model.SLIDERS.items()},
         "rtol": explorer_model.RTOL,
+        "material": explorer_model._MATERIAL,
+        "density": explorer_model._DENSITY,
+        "length_unit": explorer_model._CM,
         "spin": explorer_model._SPIN,
         "per_regime": explorer_model._PER_REGIME,
         "curve_points": explorer_model._CURVE_POINTS,

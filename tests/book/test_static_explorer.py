@@ -18,7 +18,7 @@ import numpy as np
 import pytest
 
 from thandle.euler import torque_free_exact
-from thandle.explorer_model import SLIDERS, explorer_views
+from thandle.explorer_model import SLIDERS, explorer_views, summary_lines
 from thandle.plotting.style import AXIS_COLORS
 
 CHAPTER = "chapters/16-explorer.html"
@@ -109,6 +109,12 @@ def test_views_agree_with_explorer_views_for_200_random_handles(explorer_page):
             continue
         if not all(_relative(x, y, 1e-9) for x, y in zip(js["moments"], body.moments.tolist())):
             problems.append(f"{p}: moments {js['moments']} != {body.moments.tolist()}")
+        if not _relative(js["mass"], body.mass, 1e-9):
+            problems.append(f"{p}: mass {js['mass']} != {body.mass}")
+        # the steel handle in cm and g, its moments in kg m^2: the density and the unit of R
+        # come from the data the book was built with
+        if js["summary"][:2] != summary_lines(views)[:2]:
+            problems.append(f"{p}: text {js['summary'][:2]} != {summary_lines(views)[:2]}")
         if js["intermediate"] != (body.intermediate or 0):
             problems.append(f"{p}: intermediate {js['intermediate']} != {body.intermediate}")
         if js["kind"] != motion.kind:
@@ -197,6 +203,11 @@ def test_drag_a_slider_and_type_a_value_and_every_view_changes(explorer_page):
     root = page.locator(".thandle-static-explorer").first
     start = page.evaluate(_STATE_JS)
     assert "Intermediate axis: x2" in start["summary"] and start["values"]["b"] == 4
+    # the starting handle is the book's steel handle, in centimetres, at 1 rad/s
+    book = summary_lines(explorer_views(3.0, 4.0, R=1.0, axis=2, epsilon=0.01))
+    assert book[0].startswith("Handle: steel, R1 = R2 = 1 cm, H1 = 3 cm, H2 = 4 cm")
+    assert book[0] in start["summary"] and book[1] in start["summary"], start["summary"]
+    assert root.get_by_label("R (cm)", exact=True).count() == 1, "the radius slider is not labelled in cm"
     # the marker sits where the map puts b = 4, in the colour of x2
     r, g, b, axis = page.evaluate(_PIXEL_JS)
     assert axis == 2 and _hex((r, g, b)) == AXIS_COLORS[2].upper(), (r, g, b)
@@ -232,7 +243,7 @@ def test_drag_a_slider_and_type_a_value_and_every_view_changes(explorer_page):
     # the spin axis and the tip
     root.get_by_label("x3", exact=True).check()
     spun = page.evaluate(_STATE_JS)
-    assert "Spin about x3" in spun["summary"] and spun["omega"] != typed["omega"]
+    assert "Spin about x3 at 1 rad/s" in spun["summary"] and spun["omega"] != typed["omega"]
     eps = root.get_by_label("tip \u03b5", exact=True)
     eps.focus()
     eps.press("ArrowRight")  # the keyboard moves a slider too
@@ -386,6 +397,7 @@ def test_a_book_opened_from_disk_gets_the_classic_copy(browser, built_html):
         views = explorer_views(**params)
         assert got["kind"] == views.motion.kind and got["intermediate"] == views.body.intermediate
         assert _relative(got["period"], views.motion.period, 1e-9)
+        assert got["summary"][:2] == summary_lines(views)[:2], got["summary"]  # the classic copy's data
         assert page.evaluate("() => window.thandleExplorer.instances.length") == 1
         assert not page.locator(".thandle-explorer-fallback").count()
     finally:

@@ -28,6 +28,8 @@ pytestmark = pytest.mark.browser
 sys.path.insert(0, str(ROOT / "tools"))
 from serve_explorer import NOTEBOOK, free_port, url, voila_command  # noqa: E402
 
+from thandle.explorer_model import explorer_views, summary_lines  # noqa: E402
+
 STARTUP_S = 45.0
 FRAME_IMAGE = "img[id^='_anim_img']"
 FRAME_SLIDER = "input[type='range'][id^='_anim_slider']"
@@ -93,6 +95,9 @@ def test_voila_explorer_reacts_to_a_slider(browser, voila_url):
         )
         summary = page.locator(".thandle-summary")
         assert "b = 4" in summary.inner_text() and "Intermediate axis: x2" in summary.inner_text()
+        # the book's steel handle, in cm and g, as thandle.explorer_model writes it
+        handle = summary_lines(explorer_views(3.0, 4.0, R=1.0, axis=2, epsilon=0.01))[0]
+        assert handle.startswith("Handle: steel, R1 = R2 = 1 cm") and handle in summary.inner_text()
         before = _sources(images)
 
         # the readouts are a, b, R, epsilon: type a new b and press Enter, as a reader would

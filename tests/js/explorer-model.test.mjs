@@ -40,6 +40,7 @@ test("explorer views match explorer_views: moments, axis, kind, period, flips", 
     const v = api.views(c.params);
     assert.equal(v.error, undefined, `${label}: ${v.error}`);
     c.moments.forEach((I, k) => close(v.moments[k], I, 1e-12, `${label} I${k + 1}`));
+    close(v.mass, c.mass, 1e-12, `${label} mass`);
     assert.equal(v.intermediate, c.intermediate, `${label}: intermediate axis`);
     assert.equal(v.kind, c.kind, `${label}: kind`);
     assert.equal(v.toward, c.toward, `${label}: toward`);
@@ -57,6 +58,19 @@ test("the text is summary_lines, line for line", () => {
   for (const c of fixtures.explorer) {
     assert.deepEqual(api.views(c.params).summary, c.summary, JSON.stringify(c.params));
   }
+});
+
+test("the handle is steel, in centimetres and grams, spun at the config's rate", () => {
+  const text = api.summary({ a: 3, b: 4, R: 1, axis: 2, epsilon: 0.01 });
+  assert.match(text[0], /^Handle: steel, R1 = R2 = 1 cm, H1 = 3 cm, H2 = 4 cm \(a = 3, b = 4\), mass \d+(\.\d+)? g$/);
+  assert.match(text[1], /^Moments: I1 = \S+, I2 = \S+, I3 = \S+ kg m\^2$/);
+  assert.ok(text[3].startsWith(`Spin about x2 at ${model.formatG(config.spin, 3)} rad/s, `), text[3]);
+  const large = api.views({ a: 3, b: 4, R: 2, axis: 2, epsilon: 0.01 });
+  const small = api.views({ a: 3, b: 4, R: 1, axis: 2, epsilon: 0.01 });
+  // twice the radius: 2^5 times the moments, 2^3 times the mass, the same flips
+  small.moments.forEach((I, k) => close(large.moments[k], 32 * I, 1e-12, `R = 2 cm: I${k + 1}`));
+  close(large.mass, 8 * small.mass, 1e-12, "R = 2 cm: mass");
+  close(large.flipInterval, small.flipInterval, 1e-12, "R = 2 cm: flip interval");
 });
 
 test("omega(t), the trajectory and the polhodes of the views match Python", () => {

@@ -13,6 +13,7 @@ from common import ROOT
 from PIL import Image
 
 from thandle import THandle, widgets
+from thandle.book import BOOK_HANDLE, STEEL_DENSITY
 from thandle.explorer_model import SLIDERS, body_views, explorer_views, summary_lines
 from thandle.flip import flip_interval, flip_times, perturbed_spin
 from thandle.plotting import explorer as views_plot
@@ -35,11 +36,36 @@ def decode(data: bytes) -> np.ndarray:
 
 
 @pytest.mark.parametrize("a, b", [(3.0, 4.0), (5.0, 0.8), (2.0, 7.5), (0.5, 0.1)])
-def test_moments_are_those_of_the_composite_body(a, b):
+def test_moments_and_mass_are_those_of_the_steel_composite_body(a, b):
+    """The explorer's R is in centimetres and its handle is steel: kg m^2 and kg, as THandle."""
     for R in (0.5, 1.0, 2.0):
-        np.testing.assert_allclose(
-            body_views(a, b, R).moments, THandle.from_ratios(a, b, R).principal_moments(), rtol=1e-12
-        )
+        steel = THandle.from_ratios(a, b, R / 100, density=STEEL_DENSITY)
+        body = body_views(a, b, R)
+        np.testing.assert_allclose(body.moments, steel.principal_moments(), rtol=1e-12, atol=0.0)
+        assert body.mass == pytest.approx(steel.mass, rel=1e-12, abs=0.0)
+
+
+def test_the_starting_handle_is_the_book_handle_and_the_text_says_so_in_cm_g_and_kg_m2():
+    views = explorer_views()  # the sliders' starting values
+    np.testing.assert_allclose(views.body.moments, BOOK_HANDLE.principal_moments(), rtol=1e-12, atol=0.0)
+    assert views.body.mass == pytest.approx(BOOK_HANDLE.mass, rel=1e-12, abs=0.0)
+    handle, moments = summary_lines(views)[:2]
+    cm = {name: 100 * getattr(BOOK_HANDLE, name) for name in ("R1", "H1", "H2")}
+    assert handle == (
+        f"Handle: steel, R1 = R2 = {cm['R1']:.3g} cm, H1 = {cm['H1']:.3g} cm, H2 = {cm['H2']:.3g} cm "
+        f"(a = 3, b = 4), mass {1000 * BOOK_HANDLE.mass:.4g} g"
+    )
+    I1, I2, I3 = BOOK_HANDLE.principal_moments()
+    assert moments == f"Moments: I1 = {I1:.4g}, I2 = {I2:.4g}, I3 = {I3:.4g} kg m^2"
+    assert handle.startswith("Handle: steel, R1 = R2 = 1 cm, H1 = 3 cm, H2 = 4 cm") and " m," not in handle
+    assert f"at {views.motion.spin:.3g} rad/s" in summary_lines(views)[3]
+
+
+def test_the_radius_changes_moments_and_mass_in_the_text_but_no_time():
+    small, large = (summary_lines(explorer_views(3.0, 4.0, R=R)) for R in (1.0, 2.0))
+    assert "R1 = R2 = 2 cm, H1 = 6 cm, H2 = 8 cm" in large[0] and small[0] != large[0]
+    assert small[1] != large[1]  # the moments grow like R^5 ...
+    assert small[2:] == large[2:]  # ... and the flips (times in s, rates) stay
 
 
 @pytest.mark.parametrize(
@@ -193,7 +219,7 @@ def test_changing_b_updates_text_and_figures(ex):
     before = {name: image.value for name, image in ex.images.items()}
     ex.sliders["b"].value = 6.0
     try:
-        moments = THandle(R1=1.0, H1=3.0, R2=1.0, H2=6.0).principal_moments()
+        moments = THandle(R1=0.01, H1=0.03, R2=0.01, H2=0.06, density=STEEL_DENSITY).principal_moments()
         text = ex.summary.value
         for k, moment in enumerate(moments, start=1):
             assert f"I{k} = {moment:.4g}" in text
