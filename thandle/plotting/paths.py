@@ -18,7 +18,7 @@ from collections.abc import Mapping
 
 import numpy as np
 
-from .._validation import real_array, real_number
+from .._validation import positive_array, real_array, real_number
 from .style import PALETTE, new_figure
 
 __all__ = ["plot_path_family", "plot_action_curve", "plot_convergence", "plot_time_series", "plot_orbits"]
@@ -156,18 +156,12 @@ def plot_convergence(steps, errors, order=None, xlabel="time step h (s)", ylabel
     >>> fig.axes[0].get_xscale()
     'log'
     """
-    steps = real_array("steps", steps, shape=(None,))
-    errors = real_array("errors", errors, shape=(None,))
-    if errors.shape != steps.shape:
-        raise ValueError(f"errors must have the shape of steps {steps.shape}, got shape {errors.shape}")
-    if np.any(steps <= 0) or np.any(errors <= 0):
-        raise ValueError(
-            f"steps and errors must be positive for a log-log plot, got {steps!r} and {errors!r}"
-        )
+    steps = positive_array("steps", steps, shape=(None,))
+    errors = positive_array("errors", errors, shape=steps.shape)  # positive: a log-log plot
+    order = None if order is None else real_number("order", order)
     fig, ax = new_figure()
     ax.loglog(steps, errors, "o-", color=PALETTE["blue"], label="measured")
     if order is not None:
-        order = real_number("order", order)
         ref = errors[-1] * (steps / steps[-1]) ** order
         ax.loglog(steps, ref, "--", color=PALETTE["black"], label=f"slope {order:g}")
     ax.set_xlabel(xlabel)
