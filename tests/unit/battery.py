@@ -2,8 +2,14 @@
 
 A :class:`Spec` says how to call one public callable with valid arguments and what kind
 of value each argument takes; :func:`check_spec` then replaces each argument in turn by
-every bad value of its kind and collects the calls that did not raise a ValueError or
-TypeError naming that argument.
+every bad value of its kind (the fixed ones of ``BAD`` and, for arrays, the valid value
+spoilt in one place, ``SPOILT``) and by the spec's own ``extra_bad`` values, and collects
+the calls that did not raise a ValueError or TypeError naming that argument.
+
+A bad value of the argument's kind fails the argument's own check, so its message must
+start with the argument's name, and show the value when it is a plain scalar (None, a
+bool, a number, a string). A value of ``extra_bad`` may break a rule that ties several
+arguments together (a length, a physical invariant); its message only has to name it.
 """
 
 from __future__ import annotations
@@ -17,6 +23,7 @@ from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
 from typing import Any
 
+import numpy as np
 import sympy as sp
 
 NAN, INF = float("nan"), float("inf")
@@ -41,7 +48,16 @@ BAD = {
     "count": [None, "3", True, 2.5, NAN, INF, -1, 0],
     "axis": [None, "1", True, 0, 4, 1.5],
     "vector3": [None, "xyz", True, [NAN, 0.0, 1.0], [INF, 0.0, 1.0], [1.0, 2.0], [[1.0, 2.0, 3.0]]],
-    "nonzero_vector3": [None, "xyz", True, [NAN, 0.0, 1.0], [1.0, 2.0], [0.0, 0.0, 0.0]],
+    "nonzero_vector3": [
+        None,
+        "xyz",
+        True,
+        [NAN, 0.0, 1.0],
+        [INF, 0.0, 1.0],
+        [1.0, 2.0],
+        [[1.0, 2.0, 3.0]],
+        [0.0, 0.0, 0.0],
+    ],
     "moments": [
         None,
         "abc",
@@ -51,8 +67,14 @@ BAD = {
         [-1.0, 2.0, 2.0],
         [0.0, 1.0, 1.0],
         [1.0, 1.0, 3.0],
+        [[1.0, 2.0, 3.0]],
     ],
-    "times": [None, "t", True, [0.0, NAN], [0.0, INF], [[0.0, 1.0], [2.0, 3.0]]],
+    # --- times: "times" in any order; "increasing_times" strictly increasing (and not
+    # empty); "forward_times" also from t = 0 on, where the initial value is given (the
+    # spoilt copies of the valid times, SPOILT below, break the order and the start)
+    "times": [None, "t", True, 0.5, [0.0, NAN], [0.0, INF], [[0.0, 1.0], [2.0, 3.0]]],
+    "increasing_times": [None, "t", True, 0.5, [0.0, NAN], [0.0, INF], [[0.0, 1.0], [2.0, 3.0]], []],
+    "forward_times": [None, "t", True, 0.5, [0.0, NAN], [0.0, INF], [[0.0, 1.0], [2.0, 3.0]], []],
     "positive_array": [None, "a", True, [NAN], [INF], [-1.0], [0.0]],
     # --- arguments whose default is None: the same bad values, None excepted
     "real_or_none": ["1.0", True, NAN, INF, -INF, [1.0, 2.0]],
@@ -65,15 +87,25 @@ BAD = {
     # --- text, choices, flags
     "text": [None, True, 1.0, ["a"]],
     "text_or_none": [True, 1.0, ["a"]],
-    "nonempty_text": [None, True, 1.0, ["a"], ""],
+    "nonempty_text": [None, True, 1.0, ["a"], "", "   "],
     "choice": [None, True, 1.0, "no-such-choice"],
     "flag": [None, "yes", 2.5, NAN, [True]],  # a flag that changes the result (not a drawing flag)
     "mapping": [None, "abc", True, 1.0, [1.0, 2.0]],
     # --- sympy arguments
     "symbol": [None, "t", True, 1.0, sp.Integer(1)],
     "expression": [None, "x", True, sp.nan, sp.oo, _SOMETHING],
-    "expressions": [None, "x", True, 1.0, [None], ["x"]],
-    "coordinates": [None, "x", True, [], [1.0], sp.Symbol("q"), [sp.Symbol("q")]],
+    "expressions": [None, "x", True, 1.0, [None], ["x"], sp.Matrix([1, 1])],  # a list, not a Matrix
+    # (the specs' time is the symbol t: q(t) alone is a coordinate that is not in a list)
+    "coordinates": [
+        None,
+        "x",
+        True,
+        [],
+        [1.0],
+        sp.Symbol("q"),
+        [sp.Symbol("q")],
+        sp.Function("q")(sp.Symbol("t")),
+    ],
     "parameters": ["k", True, [1.0], {"k": 1.0}],  # None means "no parameters": valid
     "symbol_or_none": ["t", True, 1.0, sp.Integer(1)],
     "symbols": [None, "p", True, 1.0, sp.Symbol("p"), [None], ["p"], [1.0]],
@@ -90,6 +122,64 @@ BAD = {
 }
 
 
+def _with_last(number: float) -> Callable[[np.ndarray], np.ndarray]:
+    """The valid array with its last entry replaced by ``number``."""
+
+    def spoil(valid: np.ndarray) -> np.ndarray:
+        spoilt = valid.copy()
+        spoilt.flat[-1] = number
+        return spoilt
+
+    return spoil
+
+
+def _reversed(valid: np.ndarray) -> np.ndarray:
+    return valid[::-1].copy()
+
+
+def _repeated_last(valid: np.ndarray) -> np.ndarray:
+    return np.r_[valid[:-1], valid[-2]]
+
+
+def _before_zero(valid: np.ndarray) -> np.ndarray:
+    return valid - valid[0] - 1.0
+
+
+_NOT_FINITE = [_with_last(NAN), _with_last(INF)]
+_OUT_OF_ORDER = [_reversed, _repeated_last]
+
+#: Bad values made from the valid value of an array argument, so that they have its
+#: shape and fail its own check, not a shape shared with another argument: the valid
+#: array spoilt in its last entry, or valid times put out of order or before t = 0.
+#: The order changes need at least two times.
+SPOILT: dict[str, list[Callable[[np.ndarray], np.ndarray]]] = {
+    "real_array": _NOT_FINITE,
+    "real_array_or_none": _NOT_FINITE,
+    "positive_array": _NOT_FINITE + [_with_last(-1.0), _with_last(0.0)],
+    "times": _NOT_FINITE,
+    "increasing_times": _NOT_FINITE + _OUT_OF_ORDER,
+    "forward_times": _NOT_FINITE + _OUT_OF_ORDER + [_before_zero],
+}
+_NEEDS_TWO = {_reversed, _repeated_last}
+
+
+def spoilt_values(kind: str, valid: Any) -> list:
+    """The bad values of ``SPOILT[kind]`` made from ``valid`` (none when ``valid`` is not
+    an array of numbers, such as None for an ``_or_none`` argument)."""
+    try:
+        array = np.array(valid, dtype=float)
+    except (TypeError, ValueError):
+        return []
+    if valid is None or array.size == 0:
+        return []
+    return [spoil(array) for spoil in SPOILT.get(kind, []) if array.size >= 2 or spoil not in _NEEDS_TWO]
+
+
+def is_plain_scalar(value: Any) -> bool:
+    """None, a bool, a Python or numpy number, a string: a value a message can show as it is."""
+    return value is None or isinstance(value, (bool, int, float, str, np.number, np.bool_))
+
+
 @dataclass
 class Spec:
     """How to call one public callable: valid keyword arguments and each one's kind."""
@@ -99,8 +189,13 @@ class Spec:
     kinds: dict[str, str]
     extra_bad: dict[str, list] = field(default_factory=dict)
 
+    def kind_values(self, name: str) -> list:
+        """The bad values of the argument's kind: ``BAD`` and those spoilt from its valid value."""
+        kind = self.kinds[name]
+        return BAD[kind] + spoilt_values(kind, self.valid_arguments().get(name))
+
     def bad_values(self, name: str) -> list:
-        return BAD[self.kinds[name]] + self.extra_bad.get(name, [])
+        return self.kind_values(name) + self.extra_bad.get(name, [])
 
     def valid_arguments(self) -> dict[str, Any]:
         """The valid keyword arguments; ``valid`` may be a function that builds them
@@ -117,19 +212,39 @@ def names_argument(message: str, name: str) -> bool:
     return re.search(rf"(?<![A-Za-z0-9_]){re.escape(name)}(?![A-Za-z0-9_])", message) is not None
 
 
+def starts_with_argument(message: str, name: str) -> bool:
+    """Whether ``message`` opens with the argument ``name`` (``name[0]`` counts)."""
+    return re.match(rf"{re.escape(name)}(?![A-Za-z0-9_])", message) is not None
+
+
+def message_problem(message: str, name: str, bad: Any, own_check: bool) -> str | None:
+    """What is wrong with the message of the error that ``name=bad`` raised, if anything.
+
+    ``own_check``: ``bad`` is a value of the argument's kind, refused by its own check."""
+    if not names_argument(message, name):
+        return f"does not name {name!r}"
+    if own_check and not starts_with_argument(message, name):
+        return f"does not start with {name!r}"
+    if own_check and is_plain_scalar(bad) and repr(bad) not in message:
+        return f"does not show the value {bad!r}"
+    return None
+
+
 def check_spec(spec: Spec) -> list[str]:
     """Every (argument, bad value) whose call did not fail cleanly, as messages."""
     failures = []
     valid = spec.valid_arguments()
     spec.call(**valid)  # the valid call itself must work
     for name in spec.kinds:
-        for bad in spec.bad_values(name):
+        kind_values = spec.kind_values(name)
+        for index, bad in enumerate(kind_values + spec.extra_bad.get(name, [])):
             arguments = dict(valid, **{name: bad})
             try:
                 spec.call(**arguments)
             except (ValueError, TypeError) as error:
-                if not names_argument(str(error), name):
-                    failures.append(f"{name}={bad!r}: {type(error).__name__} does not name {name!r}: {error}")
+                problem = message_problem(str(error), name, bad, own_check=index < len(kind_values))
+                if problem:
+                    failures.append(f"{name}={bad!r}: {type(error).__name__} {problem}: {error}")
             except Exception as error:  # noqa: BLE001 - any other exception is a failure to validate
                 failures.append(f"{name}={bad!r}: raised {type(error).__name__} instead: {error}")
             else:
@@ -146,6 +261,15 @@ def unchecked_parameters(spec: Spec, function: Callable) -> list[str]:
         if p.name not in ("self", "cls") and p.kind not in (p.VAR_POSITIONAL, p.VAR_KEYWORD)
     ]
     return [n for n in names if n not in spec.kinds]
+
+
+def unknown_parameters(spec: Spec, function: Callable) -> list[str]:
+    """Kinds the spec gives for names that ``function`` has no parameter for: their bad
+    values would be refused by Python itself ("unexpected keyword argument"), naming them."""
+    parameters = inspect.signature(function).parameters
+    if any(p.kind is p.VAR_KEYWORD for p in parameters.values()):
+        return []  # **kwargs passed on (to a class whose own spec checks them)
+    return [n for n in spec.kinds if n not in parameters]
 
 
 def public_callables(package: str | Iterable[types.ModuleType] = "thandle") -> dict[str, Callable]:

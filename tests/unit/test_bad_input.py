@@ -4,9 +4,15 @@
 the ``__all__`` of the package and of its public modules), a cheap valid call and the
 kind of every argument. The battery replaces one argument at a time by each bad value of
 its kind (None, text, booleans, NaN, infinities, negative and zero values, wrong shapes,
-objects of the wrong type) and requires a ValueError or TypeError whose message names
-that argument. A coverage test makes sure no public callable and no parameter is left
-out, and a meta-test shows that a new public function without validation is caught.
+times out of order, objects of the wrong type; for arrays also the valid value spoilt in
+one place) and requires a ValueError or TypeError whose message names that argument (and,
+for a value of its kind, starts with the name and shows a scalar value). A coverage test
+makes sure no public callable and no parameter is left out, and a meta-test shows that a
+new public function without validation is caught. ``RECORD_SPECS`` does the same for the
+result records that check their fields.
+
+This is the one place for generic bad input: the tests of each module keep only the
+semantic errors (a separatrix, a singular kinetic matrix, the triangle inequality, ...).
 """
 
 from __future__ import annotations
@@ -20,7 +26,8 @@ from functools import cache
 import numpy as np
 import pytest
 import sympy as sp
-from battery import BAD, NAN, Spec, check_spec, public_callables, unchecked_parameters
+from battery import BAD, NAN, Spec, check_spec, public_callables, unchecked_parameters, unknown_parameters
+from scipy.spatial.transform import Rotation
 
 from thandle import (
     CompositeBody,
@@ -93,6 +100,19 @@ def tiny_animation():
     )
 
 
+class TorqueReturning:
+    """A torque function n(t, omega) that returns ``value`` (its repr free of addresses)."""
+
+    def __init__(self, value):
+        self.value = value
+
+    def __call__(self, t, omega):
+        return self.value
+
+    def __repr__(self) -> str:
+        return f"<torque returning {self.value!r}>"
+
+
 def axes2d():
     return style.new_figure(figsize=(2.0, 2.0))[1]
 
@@ -120,7 +140,8 @@ _SYMBOLIC_CORE = {"lagrangian": "expression", "coordinates": "coordinates", "tim
 _CORE_EXTRA = {"coordinates": BAD_COORDS}
 
 _ACTION = dict(lagrangian=SPRING, coordinates=[x], time=t, grid=GRID, parameters=PARAMS, rule="midpoint")
-_ACTION_KINDS = dict(_SYMBOLIC_CORE, grid="times", path="real_array", parameters="parameters", rule="choice")
+_ACTION_KINDS = dict(_SYMBOLIC_CORE, grid="increasing_times", parameters="parameters", rule="choice")
+_PATH_KINDS = dict(_ACTION_KINDS, path="real_array")  # the three functions of one path
 _ACTION_EXTRA = dict(
     _CORE_EXTRA,
     grid=[[0.0, 1.0, 0.5, 0.7, 0.9], [0.0, 1.0]],  # not increasing; one length short of the path
@@ -179,7 +200,7 @@ SPECS: dict[str, Spec] = {
         CompositeBody,
         dict(parts=(Cylinder(1.0, 1.0), Cylinder(1.0, 1.0, 1, (0.0, 0.0, 1.0)))),
         dict(parts="object"),
-        extra_bad=dict(parts=[(1.0,), (Cylinder(1.0, 1.0), "cylinder"), [HANDLE]]),
+        extra_bad=dict(parts=[(), (1.0,), (Cylinder(1.0, 1.0), "cylinder"), [HANDLE]]),
     ),
     "thandle.bodies.moments_from_ratios": Spec(
         bodies.moments_from_ratios,
@@ -189,13 +210,13 @@ SPECS: dict[str, Spec] = {
     ),
     # ------------------------------------------------------------------ thandle.action
     "thandle.action.discrete_action": Spec(
-        action.discrete_action, dict(_ACTION, path=np.ones((5, 1))), _ACTION_KINDS, _ACTION_EXTRA
+        action.discrete_action, dict(_ACTION, path=np.ones((5, 1))), _PATH_KINDS, _ACTION_EXTRA
     ),
     "thandle.action.action_gradient": Spec(
-        action.action_gradient, dict(_ACTION, path=GRID[:, None]), _ACTION_KINDS, _ACTION_EXTRA
+        action.action_gradient, dict(_ACTION, path=GRID[:, None]), _PATH_KINDS, _ACTION_EXTRA
     ),
     "thandle.action.action_hessian": Spec(
-        action.action_hessian, dict(_ACTION, path=np.zeros((5, 1))), _ACTION_KINDS, _ACTION_EXTRA
+        action.action_hessian, dict(_ACTION, path=np.zeros((5, 1))), _PATH_KINDS, _ACTION_EXTRA
     ),
     "thandle.action.path_family": Spec(
         action.path_family,
@@ -252,8 +273,7 @@ SPECS: dict[str, Spec] = {
     "thandle.animation.space_motion": Spec(
         animation.space_motion,
         dict(handle=HANDLE, omega0=[0.01, 1.0, 0.0], t=T_SPAN),
-        dict(handle="object", omega0="nonzero_vector3", t="times"),
-        extra_bad=dict(t=[[1.0, 0.5], [-1.0, 0.0]]),  # not increasing; before t = 0
+        dict(handle="object", omega0="nonzero_vector3", t="forward_times"),
     ),
     "thandle.plotting.animation.spin_funcanimation": Spec(
         plot_animation.spin_funcanimation,
@@ -278,13 +298,22 @@ SPECS: dict[str, Spec] = {
         errata.summary,
         dict(passed={e.key: True for e in errata.ERRATA}),
         dict(passed="mapping"),
-        extra_bad=dict(passed=[{e.key: "yes" for e in errata.ERRATA}, {e.key: None for e in errata.ERRATA}]),
+        extra_bad=dict(
+            passed=[
+                {},  # every erratum missing
+                {**{e.key: True for e in errata.ERRATA}, "no-such-slip": True},  # an unknown key
+                {e.key: "yes" for e in errata.ERRATA},  # values that are not bools
+                {e.key: None for e in errata.ERRATA},
+                {e.key: 1 for e in errata.ERRATA},
+            ]
+        ),
     ),
     "thandle.errata.checks.slip_check": Spec(
         errata.slip_check,
         dict(key=errata.SLIP_CHECK_KEYS[0]),
         dict(key="choice"),
-        extra_bad=dict(key=[errata.ERRATA[0].key]),  # an erratum without an integral check
+        # errata without an integral check
+        extra_bad=dict(key=[e.key for e in errata.ERRATA if e.key not in errata.SLIP_CHECK_KEYS][:2]),
     ),
     # ------------------------------------------------------------------ thandle.euler
     "thandle.euler.free_rhs": Spec(
@@ -294,18 +323,20 @@ SPECS: dict[str, Spec] = {
         euler.euler_rhs,
         dict(t=0.0, omega=[1.0, 1.0, 1.0], I=I, torque=None),
         dict(t="real", omega="vector3", I="moments", torque="vector3_or_none"),
+        # a torque function whose values are not a finite 3-vector
+        extra_bad=dict(torque=[TorqueReturning(bad) for bad in ([1.0, 2.0], "N", [1.0, NAN, 0.0], True)]),
     ),
     "thandle.euler.kinetic_energy": Spec(
         euler.kinetic_energy,
         dict(I=I, omega=[1.0, 1.0, 1.0]),
         dict(I="moments", omega="real_array"),
-        extra_bad=dict(omega=[[1.0, 2.0], [[1.0, 2.0]]]),
+        extra_bad=dict(omega=[2.0, [1.0, 2.0], [[1.0, 2.0]]]),  # not (3,) nor (n, 3)
     ),
     "thandle.euler.angular_momentum_norm": Spec(
         euler.angular_momentum_norm,
         dict(I=I, omega=[0.0, 2.0, 1.0]),
         dict(I="moments", omega="real_array"),
-        extra_bad=dict(omega=[[1.0, 2.0], [[1.0, 2.0]]]),
+        extra_bad=dict(omega=[2.0, [1.0, 2.0], [[1.0, 2.0]]]),  # not (3,) nor (n, 3)
     ),
     "thandle.euler.torque_free_exact": Spec(
         euler.torque_free_exact,
@@ -313,25 +344,29 @@ SPECS: dict[str, Spec] = {
         dict(I="moments", omega0="vector3", t="times"),
     ),
     "thandle.euler.polhode_period": Spec(
-        euler.polhode_period, dict(I=I, omega0=[0.3, -1.0, 0.2]), dict(I="moments", omega0="vector3")
+        euler.polhode_period, dict(I=I, omega0=[0.3, -1.0, 0.2]), dict(I="moments", omega0="nonzero_vector3")
     ),
     "thandle.euler.solve_numeric": Spec(
         euler.solve_numeric,
         dict(I=I, omega0=[1.0, 0.1, 0.0], t=T_SPAN, method="DOP853", rtol=1e-8, atol=1e-10),
-        dict(I="moments", omega0="vector3", t="times", method="choice", rtol="positive", atol="positive"),
-        extra_bad=dict(t=[[1.0, 0.5], [-1.0, 0.0]]),  # not increasing; before t = 0
+        dict(
+            I="moments",
+            omega0="vector3",
+            t="forward_times",
+            method="choice",
+            rtol="positive",
+            atol="positive",
+        ),
     ),
     "thandle.euler.solve_splitting": Spec(
         euler.solve_splitting,
         dict(I=I, omega0=[0.3, 1.0, 0.2], t=T_SPAN, dt=0.1),
-        dict(I="moments", omega0="vector3", t="times", dt="positive"),
-        extra_bad=dict(t=[[1.0, 0.5], [-1.0, 0.0]]),  # not increasing; before t = 0
+        dict(I="moments", omega0="vector3", t="forward_times", dt="positive"),
     ),
     "thandle.euler.orientation": Spec(
         euler.orientation,
         dict(I=I, omega0=[0.0, 0.0, 1.0], t=T_SPAN, rtol=1e-8, atol=1e-10),
-        dict(I="moments", omega0="vector3", t="times", rtol="positive", atol="positive"),
-        extra_bad=dict(t=[[1.0, 0.5], [-1.0, 0.0]]),  # not increasing; before t = 0
+        dict(I="moments", omega0="vector3", t="forward_times", rtol="positive", atol="positive"),
     ),
     # ------------------------------------------------------------------ thandle.exercises
     "thandle.exercises.check": Spec(
@@ -426,7 +461,7 @@ SPECS: dict[str, Spec] = {
     "thandle.flip.sign_changes": Spec(
         flip.sign_changes,
         dict(t=[0.0, 1.0, 2.0, 3.0], x=[1.0, -1.0, -3.0, 1.0]),
-        dict(t="times", x="real_array"),
+        dict(t="increasing_times", x="real_array"),
         extra_bad=dict(t=[[0.0, 1.0]], x=[[1.0, -1.0]]),  # lengths differ
     ),
     # ------------------------------------------------------------------ thandle.lagrange
@@ -471,7 +506,7 @@ SPECS: dict[str, Spec] = {
             _SYMBOLIC_CORE,
             q0="real_array",
             qdot0="real_array",
-            t_eval="times",
+            t_eval="increasing_times",
             parameters="parameters",
             rtol="positive",
             atol="positive",
@@ -480,7 +515,7 @@ SPECS: dict[str, Spec] = {
             _CORE_EXTRA,
             q0=[[1.0, 2.0]],
             qdot0=[[1.0, 2.0]],
-            t_eval=[[1.0, 0.0], [0.0]],
+            t_eval=[[0.0]],  # one time
             parameters=BAD_PARAMS + [{}],
         ),
     ),
@@ -526,7 +561,7 @@ SPECS: dict[str, Spec] = {
             time="symbol",
             x0="real_array",
             v0="real_array",
-            t_eval="times",
+            t_eval="increasing_times",
             parameters="parameters",
             stabilization="nonnegative",
             rtol="positive",
@@ -536,7 +571,6 @@ SPECS: dict[str, Spec] = {
             positions=BAD_COORDS,
             x0=[[1.0], [1.0, 0.0, 0.0]],
             v0=[[1.0], [1.0, 0.0, 0.0]],
-            t_eval=[[1.0, 0.0]],
             constraint=[sp.Integer(1)],
             parameters=BAD_PARAMS,
         ),
@@ -624,21 +658,25 @@ SPECS: dict[str, Spec] = {
         polhode.polhode,
         dict(I=I, T=0.5, J=1.7, n=8),
         dict(I="moments", T="positive", J="positive", n="count"),
-        extra_bad=dict(J=[0.5, 2.0]),
+        extra_bad=dict(J=[0.5, 2.0], n=[1]),  # a curve needs two points
     ),
     "thandle.polhode.separatrices": Spec(
         polhode.separatrices,
         dict(I=I, T=1.0, n=5),
         dict(I="moments", T="positive", n="count"),
-        extra_bad=dict(I=[[2.0, 2.0, 2.0]]),  # a sphere: every axis principal, no separatrix
+        extra_bad=dict(I=[[2.0, 2.0, 2.0]], n=[1]),  # a sphere: every axis principal, no separatrix
     ),
     "thandle.polhode.polhode_family": Spec(
         polhode.polhode_family,
         dict(I=I, T=0.5, per_regime=1, n=10),
         dict(I="moments", T="positive", per_regime="count", n="count"),
+        extra_bad=dict(n=[1]),
     ),
     "thandle.polhode.energy_ellipsoid_surface": Spec(
-        polhode.energy_ellipsoid_surface, dict(I=I, T=0.5, n=6), dict(I="moments", T="positive", n="count")
+        polhode.energy_ellipsoid_surface,
+        dict(I=I, T=0.5, n=6),
+        dict(I="moments", T="positive", n="count"),
+        extra_bad=dict(n=[1]),
     ),
     # ------------------------------------------------------------------ thandle.stability
     "thandle.stability.intermediate_axis_map": Spec(
@@ -669,7 +707,7 @@ SPECS: dict[str, Spec] = {
             lower=1e-5,
             upper=1e-3,
         ),
-        dict(t="times", x="real_array", lower="positive", upper="positive"),
+        dict(t="increasing_times", x="real_array", lower="positive", upper="positive"),
         extra_bad=dict(x=[[1.0, 2.0]], upper=[1e-6]),  # x of another length; upper below lower
     ),
     # ------------------------------------------------------------------ thandle.symbolic
@@ -687,7 +725,11 @@ SPECS: dict[str, Spec] = {
         symbolic.evaluate_at,
         dict(expr=symbolic.symbols().R1 * symbolic.symbols().H1, handle=HANDLE),
         dict(expr="expression", handle="object"),
-        extra_bad=dict(expr=[sp.Symbol("unknown")], handle=[Cylinder(1.0, 1.0)]),
+        extra_bad=dict(
+            # a number or an array is no expression of the dimensions; an infinite one; a foreign symbol
+            expr=[3.0, np.array([1.0]), sp.zoo * symbolic.symbols().R1, sp.Symbol("unknown")],
+            handle=[Cylinder(1.0, 1.0), (1.0, 3.0, 1.0, 4.0)],  # another body; the dimensions alone
+        ),
     ),
     # ------------------------------------------------------------------ thandle.boundaries
     **{
@@ -990,8 +1032,7 @@ SPECS: dict[str, Spec] = {
     "thandle.dissipation.relax": Spec(
         dissipation.relax,
         dict(I=I, omega0=[0.3, 1.0, 0.2], t=T_SPAN, rate=0.5),
-        dict(I="moments", omega0="nonzero_vector3", t="times", rate="nonnegative"),
-        extra_bad=dict(t=[[0.0, 1.0, 0.5], [-1.0, 1.0], []]),  # out of order; before t = 0; empty
+        dict(I="moments", omega0="nonzero_vector3", t="forward_times", rate="nonnegative"),
     ),
     "thandle.hamilton.momentum_symbols": Spec(
         hamilton.momentum_symbols,
@@ -1232,7 +1273,10 @@ SPECS: dict[str, Spec] = {
         top.euler_angle_lagrangian,
         dict(I1=1.0, I2=2.0, I3=2.5),
         dict(I1="positive", I2="positive", I3="positive"),
-        extra_bad=dict(I1=[5.0, sp.nan, -sp.Symbol("a", positive=True)], I2=[sp.Integer(0)]),
+        extra_bad=dict(
+            I1=[5.0, sp.nan, -sp.Symbol("a", positive=True)],
+            I2=[sp.Integer(0), -sp.Symbol("a", positive=True)],
+        ),
     ),
     "thandle.top.heavy_top_rhs": Spec(
         top.heavy_top_rhs,
@@ -1278,13 +1322,13 @@ SPECS: dict[str, Spec] = {
         ),
         dict(
             **_TOP_KINDS,
-            t="times",
+            t="forward_times",
             rates="flag",
         ),
         extra_bad=dict(
             I3=[2.5],
             theta0=[0.0, np.pi, -0.5],
-            t=[[0.5, 1.0], [0.0, 1.0, 0.5], [0.0, 0.0], []],
+            t=[[0.5, 1.0]],  # the initial state is at t = 0: the times must start there
             psidot0=[0.0],
         ),  # psidot0 = 0: no spin, the top falls through theta = pi (gimbal lock)
     ),
@@ -1366,12 +1410,14 @@ def assert_refuses_bad_input(name: str, spec: Spec) -> None:
 
 def coverage_problems(public: dict, specs: dict[str, Spec]) -> list[str]:
     """What the battery would miss: public callables without a spec, specs of names no
-    longer public, parameters without a kind, kinds without bad values."""
+    longer public, parameters without a kind, kinds of names that are not parameters
+    (Python itself would refuse those, naming them), kinds without bad values."""
     problems = [f"{name}: public but has no spec" for name in sorted(set(public) - set(specs))]
     problems += [f"{name}: has a spec but is not public" for name in sorted(set(specs) - set(public))]
     for name in sorted(set(public) & set(specs)):
         spec = specs[name]
         problems += [f"{name}: parameter {p!r} has no kind" for p in unchecked_parameters(spec, public[name])]
+        problems += [f"{name}: kind for {p!r}, no parameter" for p in unknown_parameters(spec, public[name])]
         problems += [
             f"{name}: kind {kind!r} has no bad values" for kind in sorted(set(spec.kinds.values()) - set(BAD))
         ]
@@ -1415,6 +1461,104 @@ def test_result_records_are_importable_but_not_entry_points(module_name):
     for name in RESULT_RECORDS[module_name]:
         assert isinstance(getattr(module, name, None), type), f"{module_name}.{name} is no longer importable"
         assert name not in module.__all__, f"{module_name}.{name} is a result record, not an entry point"
+
+
+_ERRATUM = dict(key="k", where="w", source="s", correct="c", check="x", kind="formula")
+_ERRATUM_KINDS = dict(
+    key="nonempty_text",
+    where="nonempty_text",
+    source="nonempty_text",
+    correct="nonempty_text",
+    check="nonempty_text",
+    kind="choice",
+    origin="choice",
+)
+_TWO_TIMES = dict(t=[0.0, 1.0])  # the other fields have a row per time
+
+#: The result records that check their fields in ``__post_init__``: a record is built by
+#: the package, but its class is importable and a reader may build one by hand. Each has
+#: specs as the public callables have (the key names the record, and the case after a
+#: space where one record has two).
+RECORD_SPECS: dict[str, Spec] = {
+    "thandle.animation.SpaceMotion": Spec(
+        animation.SpaceMotion,
+        dict(_TWO_TIMES, rotation=Rotation.identity(2), omega=np.ones((2, 3)), J=np.ones((2, 3))),
+        dict(t="times", rotation="object", omega="real_array", J="real_array"),
+        # one rotation per time, as a stack; one omega and one J per time
+        extra_bad=dict(
+            rotation=[Rotation.identity(3), Rotation.identity()], omega=[np.ones((3, 3))], J=[np.ones((2, 2))]
+        ),
+    ),
+    "thandle.lagrange.LagrangeSolution": Spec(
+        lagrange.LagrangeSolution,
+        dict(_TWO_TIMES, q=np.zeros((2, 1)), qdot=np.zeros((2, 1)), qddot=np.zeros((2, 1))),
+        dict(t="times", q="real_array", qdot="real_array", qddot="real_array"),
+        extra_bad=dict(q=[np.zeros(2)], qdot=[np.zeros((2, 2))], qddot=[np.zeros((3, 1))]),
+    ),
+    "thandle.constraints.MultiplierSolution": Spec(
+        constraints.MultiplierSolution,
+        dict(
+            _TWO_TIMES,
+            x=np.zeros((2, 2)),
+            v=np.zeros((2, 2)),
+            multiplier=np.zeros(2),
+            constraint_force=np.zeros((2, 2)),
+            constraint_value=np.zeros(2),
+        ),
+        dict(
+            t="times",
+            x="real_array",
+            v="real_array",
+            multiplier="real_array",
+            constraint_force="real_array",
+            constraint_value="real_array",
+        ),
+        extra_bad=dict(
+            x=[np.zeros(2)],
+            v=[np.zeros((2, 3))],
+            multiplier=[np.zeros(3)],
+            constraint_force=[np.zeros((3, 2))],
+            constraint_value=[np.zeros((2, 1))],
+        ),
+    ),
+    "thandle.stability.AxisStability": Spec(
+        stability.AxisStability,
+        dict(axis=2, kind="unstable", rate=0.5, lambda_squared=0.25),
+        dict(axis="axis", kind="choice", rate="nonnegative", lambda_squared="real"),
+    ),
+    "thandle.errata.data.Erratum": Spec(
+        errata.Erratum,
+        dict(_ERRATUM, origin="author", origin_note=None),
+        dict(_ERRATUM_KINDS, origin_note="text_or_none"),
+        extra_bad=dict(origin_note=["lost overdot"]),  # a slip of the author's has no conversion note
+    ),
+    "thandle.errata.data.Erratum conversion": Spec(
+        errata.Erratum,
+        dict(_ERRATUM, origin="conversion", origin_note="lost overdot"),
+        dict(_ERRATUM_KINDS, origin_note="nonempty_text"),  # a conversion artifact says what was lost
+    ),
+}
+
+
+@pytest.mark.parametrize("name", sorted(RECORD_SPECS))
+def test_result_record_refuses_bad_fields(name):
+    assert_refuses_bad_input(name, RECORD_SPECS[name])
+
+
+def test_every_checking_result_record_has_a_spec():
+    """A record that checks its fields (defines ``__post_init__``) has a record spec of
+    every field, and every record spec is of such a record."""
+    checking = {
+        f"{module_name}.{name}": getattr(importlib.import_module(module_name), name)
+        for module_name, names in RESULT_RECORDS.items()
+        for name in names
+        if "__post_init__" in vars(getattr(importlib.import_module(module_name), name))
+    }
+    specified = {name.split(" ")[0] for name in RECORD_SPECS}
+    assert specified == {f"{cls.__module__}.{cls.__qualname__}" for cls in checking.values()}
+    for name, spec in RECORD_SPECS.items():
+        record = spec.call
+        assert not unchecked_parameters(spec, record) and not unknown_parameters(spec, record), name
 
 
 # --------------------------------------------------------------------------- the meta-test
