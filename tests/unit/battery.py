@@ -8,8 +8,9 @@ the calls that did not raise a ValueError or TypeError naming that argument.
 
 A bad value of the argument's kind fails the argument's own check, so its message must
 start with the argument's name, and show the value when it is a plain scalar (None, a
-bool, a number, a string). A value of ``extra_bad`` may break a rule that ties several
-arguments together (a length, a physical invariant); its message only has to name it.
+bool, a number, a string) or the argument is one (a list given for a number). A value
+of ``extra_bad`` may break a rule that ties several arguments together (a length, a
+physical invariant); its message only has to name it.
 """
 
 from __future__ import annotations
@@ -175,6 +176,25 @@ def spoilt_values(kind: str, valid: Any) -> list:
     return [spoil(array) for spoil in SPOILT.get(kind, []) if array.size >= 2 or spoil not in _NEEDS_TWO]
 
 
+#: Kinds of a single value (a number, a name): a message refusing any bad value of
+#: theirs shows it as it was given.
+SCALAR_KINDS = {
+    "real",
+    "positive",
+    "nonnegative",
+    "count",
+    "axis",
+    "real_or_none",
+    "positive_or_none",
+    "axis_or_none",
+    "text",
+    "text_or_none",
+    "nonempty_text",
+    "choice",
+    "flag",
+}
+
+
 def is_plain_scalar(value: Any) -> bool:
     """None, a bool, a Python or numpy number, a string: a value a message can show as it is."""
     return value is None or isinstance(value, (bool, int, float, str, np.number, np.bool_))
@@ -217,15 +237,18 @@ def starts_with_argument(message: str, name: str) -> bool:
     return re.match(rf"{re.escape(name)}(?![A-Za-z0-9_])", message) is not None
 
 
-def message_problem(message: str, name: str, bad: Any, own_check: bool) -> str | None:
+def message_problem(message: str, name: str, bad: Any, kind: str | None) -> str | None:
     """What is wrong with the message of the error that ``name=bad`` raised, if anything.
 
-    ``own_check``: ``bad`` is a value of the argument's kind, refused by its own check."""
+    ``kind``: the argument's kind when ``bad`` is one of its values (refused by the
+    argument's own check), None for a value of the spec's ``extra_bad``."""
+    own_check = kind is not None
+    show_value = own_check and (is_plain_scalar(bad) or kind in SCALAR_KINDS)
     if not names_argument(message, name):
         return f"does not name {name!r}"
     if own_check and not starts_with_argument(message, name):
         return f"does not start with {name!r}"
-    if own_check and is_plain_scalar(bad) and repr(bad) not in message:
+    if show_value and repr(bad) not in message:
         return f"does not show the value {bad!r}"
     return None
 
@@ -235,14 +258,15 @@ def check_spec(spec: Spec) -> list[str]:
     failures = []
     valid = spec.valid_arguments()
     spec.call(**valid)  # the valid call itself must work
-    for name in spec.kinds:
-        kind_values = spec.kind_values(name)
-        for index, bad in enumerate(kind_values + spec.extra_bad.get(name, [])):
+    for name, kind in spec.kinds.items():
+        tries = [(bad, kind) for bad in spec.kind_values(name)]
+        tries += [(bad, None) for bad in spec.extra_bad.get(name, [])]
+        for bad, bad_kind in tries:
             arguments = dict(valid, **{name: bad})
             try:
                 spec.call(**arguments)
             except (ValueError, TypeError) as error:
-                problem = message_problem(str(error), name, bad, own_check=index < len(kind_values))
+                problem = message_problem(str(error), name, bad, bad_kind)
                 if problem:
                     failures.append(f"{name}={bad!r}: {type(error).__name__} {problem}: {error}")
             except Exception as error:  # noqa: BLE001 - any other exception is a failure to validate
