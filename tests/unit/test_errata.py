@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from thandle.errata import CONFIRMED, ERRATA, KINDS, SLIP_CHECK_KEYS, Erratum, find, summary
+from thandle.errata import CONFIRMED, ERRATA, KINDS, SLIP_CHECK_KEYS, find, summary
 from thandle.plotting import plot_action_curve
 
 NOTEBOOK = Path(__file__).resolve().parents[2] / "chapters" / "appendix-errata.ipynb"
@@ -73,33 +73,17 @@ def test_summary_counts_and_reports_failures():
     assert summary(everything) == f"{len(ERRATA)} slips, all checks pass"
     one_bad = dict(everything, **{ERRATA[0].key: False})
     assert "1 checks FAIL" in summary(one_bad) and ERRATA[0].key in summary(one_bad)
-    with pytest.raises(ValueError, match="missing"):
-        summary({})
-    with pytest.raises(ValueError, match="unknown"):
-        summary(dict(everything, bogus=True))
-    with pytest.raises(TypeError, match="passed"):
-        summary(None)
-    with pytest.raises(TypeError, match="bools"):
-        summary(dict(everything, **{ERRATA[0].key: 1}))
 
 
-@pytest.mark.parametrize("bad", [None, 3, "", "   ", True])
-def test_erratum_and_find_reject_bad_text(bad):
-    with pytest.raises((TypeError, ValueError), match="key"):
-        Erratum(bad, "w", "s", "c", "x", "formula")
-    with pytest.raises((TypeError, ValueError, KeyError), match="key"):
-        find(bad)
-
-
-def test_erratum_rejects_unknown_kind_and_find_unknown_key():
-    with pytest.raises(ValueError, match="kind"):
-        Erratum("k", "w", "s", "c", "x", "typo")
+# Bad values of each argument are the battery's (tests/unit/test_bad_input.py); here a key
+# that names no erratum, a KeyError as a dict lookup gives.
+def test_find_unknown_key():
     with pytest.raises(KeyError, match="no-such"):
         find("no-such")
     assert find(ERRATA[-1].key) is ERRATA[-1]
 
 
-def test_action_curve_draws_the_saddle_figure_and_validates():
+def test_action_curve_draws_the_saddle_figure():
     eps = np.linspace(-1, 1, 7)
     fig = plot_action_curve(
         eps, {"lowest mode": -(eps**2), "second mode": eps**2}, ylabel="S (J s)", xlabel="amplitude"
@@ -111,12 +95,3 @@ def test_action_curve_draws_the_saddle_figure_and_validates():
     np.testing.assert_allclose(ax.lines[2].get_xydata(), [[0.0, 0.0]])  # the true path, at eps = 0
     # the single-curve call of chapter 3 still works
     assert len(plot_action_curve(eps, eps**2).axes[0].lines) == 2
-    for args in [
-        ([0.0], {"a": [0.0]}),
-        ([0, 1], {"a": [0, np.nan]}),
-        (None, {"a": [0, 1]}),
-        ([0, 1], {"a": [0, 1, 2]}),
-        ([0, 1], {}),
-    ]:
-        with pytest.raises((TypeError, ValueError)):
-            plot_action_curve(*args)

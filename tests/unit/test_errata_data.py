@@ -26,7 +26,7 @@ from thandle.errata import (
     find,
     slip_check,
 )
-from thandle.errata.data import DATA_FILE, Erratum, _parse
+from thandle.errata.data import DATA_FILE, _parse
 
 S = sym.symbols()
 FORMS = sym.source_closed_forms()
@@ -89,17 +89,6 @@ def test_a_row_with_a_missing_or_unknown_field_is_refused():
         _parse({"erratum": [row, row]})
     with pytest.raises(TypeError, match="table"):
         _parse({"erratum": ["not a table"]})
-
-
-def test_origin_and_its_note_are_validated():
-    fields = ("k", "w", "s", "c", "x", "formula")
-    assert Erratum(*fields, origin="conversion", origin_note="lost overdot").origin == "conversion"
-    with pytest.raises(ValueError, match="origin"):
-        Erratum(*fields, origin="scanner")
-    with pytest.raises((TypeError, ValueError), match="origin_note"):
-        Erratum(*fields, origin="conversion")
-    with pytest.raises(ValueError, match="origin_note"):
-        Erratum(*fields, origin="author", origin_note="lost overdot")
 
 
 def test_check_builders_are_a_table_of_functions():
@@ -231,19 +220,3 @@ def test_linear_boundaries_check_gives_the_curved_arc():
     assert arc.subs(S.a, check["arc_end"]) == 0
     assert sp.diff(arc, S.a, 2) != 0  # not a straight line
     assert math.isclose(float(check["arc_peak_b"]), (69 - 11 * math.sqrt(33)) / 64, rel_tol=1e-12)
-
-
-@pytest.mark.parametrize(
-    "bad, error",
-    [
-        (None, TypeError),
-        (3, TypeError),
-        ("no-such-slip", ValueError),
-        (True, TypeError),
-        ("2.1.4-subscripts", ValueError),
-        ("5.1-CM3-stem-z-limit", ValueError),
-    ],
-)
-def test_slip_check_refuses_keys_without_an_integral_check(bad, error):
-    with pytest.raises(error, match="key"):
-        slip_check(bad)

@@ -35,22 +35,3 @@ def test_check_symbolic_accepts_equivalent_forms():
     assert not check_symbolic("pair", [x], [x, x])
     assert not check_symbolic("e", None, x)
     assert not check_symbolic("e", "sin(x)", x)
-
-
-@pytest.mark.parametrize(
-    "call, error, word",
-    [
-        (lambda: check(None, 1.0, 1.0), TypeError, "name"),
-        (lambda: check("", 1.0, 1.0), TypeError, "name"),
-        (lambda: check("a", 1.0, "one"), TypeError, "expected"),
-        (lambda: check("a", 1.0, np.inf), ValueError, "expected"),
-        (lambda: check("a", 1.0, 1.0, rtol=-1.0), ValueError, "rtol"),
-        (lambda: check("a", 1.0, 1.0, atol=None), TypeError, "atol"),
-        (lambda: check_symbolic(3, 1, 1), TypeError, "name"),
-        (lambda: check_symbolic("a", 1, "x"), TypeError, "expected"),
-        (lambda: check_symbolic("a", 1, [1, None]), TypeError, "expected"),
-    ],
-)
-def test_bad_author_arguments_raise(call, error, word):
-    with pytest.raises(error, match=word):
-        call()

@@ -7,7 +7,6 @@ import sympy as sp
 
 from thandle.constraints import constraint_force_from_lagrange, embed_trajectory, newton_with_multiplier
 from thandle.lagrange import (
-    LagrangeSolution,
     NumericLagrangian,
     euler_lagrange_equations,
     evaluate_on_trajectory,
@@ -204,86 +203,12 @@ def test_evaluate_energy_is_conserved_on_pendulum(two_solutions):
     assert np.max(np.abs(values - values[0])) < 1e-9 * abs(values[0])
 
 
-# ----------------------------------------------------------------- bad input
+# ----------------------------------------------------------------- semantic errors
+# Bad values of each argument are the battery's (tests/unit/test_bad_input.py); here the
+# physics: a Lagrangian without the velocity leaves the accelerations undetermined.
 
 
-x_ = sp.Function("x")(t)
-L_ = x_.diff(t) ** 2 / 2
-
-
-@pytest.mark.parametrize(
-    "call, error, word",
-    [
-        (lambda: euler_lagrange_equations("x'^2/2", [x_], t), TypeError, "lagrangian"),
-        (lambda: euler_lagrange_equations(None, [x_], t), TypeError, "lagrangian"),
-        (lambda: euler_lagrange_equations(L_, [sp.Symbol("x")], t), ValueError, "coordinates"),
-        (
-            lambda: euler_lagrange_equations(L_, [sp.Function("x")(sp.Symbol("s"))], t),
-            ValueError,
-            "coordinates",
-        ),
-        (lambda: euler_lagrange_equations(L_, x_, t), TypeError, "coordinates"),
-        (lambda: euler_lagrange_equations(L_, [], t), ValueError, "coordinates"),
-        (lambda: euler_lagrange_equations(L_, [x_], "t"), TypeError, "time"),
-        (lambda: solve_accelerations(-(x_**2), [x_], t), ValueError, "singular"),
-        (lambda: first_order_system(L_ - sp.Symbol("k") * x_**2, [x_], t), ValueError, "k"),
-        (lambda: first_order_system(L_, [x_], t, parameters=[1.0]), TypeError, "parameters"),
-        (
-            lambda: first_order_system(L_, [x_], t, parameters={sp.Symbol("k"): float("nan")}),
-            ValueError,
-            "parameters",
-        ),
-        (lambda: solve_lagrange(L_, [x_], t, [1.0, 2.0], [0.0], [0, 1]), ValueError, "q0"),
-        (lambda: solve_lagrange(L_, [x_], t, [1.0], None, [0, 1]), TypeError, "qdot0"),
-        (lambda: solve_lagrange(L_, [x_], t, [1.0], [0.0], [1, 0]), ValueError, "t_eval"),
-        (lambda: solve_lagrange(L_, [x_], t, [1.0], [0.0], [0, 1], rtol=-1), ValueError, "rtol"),
-        (lambda: solve_lagrange(L_, [x_], t, [1.0], [0.0], [0, 1], atol=True), TypeError, "atol"),
-        (lambda: evaluate_on_trajectory(x_, [x_], t, "solution"), TypeError, "solution"),
-        (
-            lambda: newton_with_multiplier(0.0, sp.Integer(0), X**2 - 1, [X], t, [1.0], [0.0], [0, 1]),
-            ValueError,
-            "mass",
-        ),
-        (
-            lambda: newton_with_multiplier(1.0, "0", X**2 - 1, [X], t, [1.0], [0.0], [0, 1]),
-            TypeError,
-            "potential",
-        ),
-        (
-            lambda: newton_with_multiplier(1.0, sp.Integer(0), None, [X], t, [1.0], [0.0], [0, 1]),
-            TypeError,
-            "constraint",
-        ),
-        (
-            lambda: newton_with_multiplier(
-                1.0, sp.Integer(0), X**2 - 1, [X], t, [1.0], [0.0], [0, 1], stabilization=-1.0
-            ),
-            ValueError,
-            "stabilization",
-        ),
-        (
-            lambda: newton_with_multiplier(1.0, sp.Integer(0), X**2 - 1, [X], t, [1.0, 0.0], [0.0], [0, 1]),
-            ValueError,
-            "x0",
-        ),
-        (
-            lambda: newton_with_multiplier(1.0, sp.Integer(0), sp.Integer(1), [X], t, [1.0], [0.0], [0, 1]),
-            ValueError,
-            "constraint",
-        ),
-        (lambda: LagrangeSolution(t=None, q=[[0.0]], qdot=[[0.0]], qddot=[[0.0]]), TypeError, "t"),
-        (lambda: NumericLagrangian(L_, [x_], t, parameters="m=1"), TypeError, "parameters"),
-    ],
-)
-def test_bad_input_names_the_argument(call, error, word):
-    with pytest.raises(error, match=word):
-        call()
-
-
-def test_embedding_bad_input():
-    grid = [0.0, 1.0]
-    sol = solve_lagrange(L_, [x_], t, [0.0], [1.0], grid)
-    with pytest.raises(TypeError, match="embedding"):
-        embed_trajectory("cos(x)", [x_], t, sol)
-    with pytest.raises(ValueError, match="embedding"):
-        constraint_force_from_lagrange(1.0, sp.Integer(0), [X, Y], [sp.cos(x_)], [x_], t, sol)
+def test_a_lagrangian_without_the_velocity_is_singular():
+    x = sp.Function("x")(t)
+    with pytest.raises(ValueError, match="singular"):
+        solve_accelerations(-(x**2), [x], t)

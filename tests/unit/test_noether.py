@@ -124,26 +124,3 @@ def test_broken_symmetry_charge_drifts(orbits):
 def test_relative_drift_values():
     assert relative_drift([1.0, 1.1, 0.8]) == pytest.approx(0.2)
     assert relative_drift([-2.0, -2.0, -1.0]) == pytest.approx(0.5)
-
-
-@pytest.mark.parametrize(
-    "call, error, word",
-    [
-        (lambda: noether_charge("L", [x], t, [1]), TypeError, "lagrangian"),
-        (lambda: noether_charge(KEPLER, [x, sp.Symbol("y")], t, [1, 1]), ValueError, "coordinates"),
-        (lambda: noether_charge(KEPLER, [x, y], t, [1]), ValueError, "generator"),
-        (lambda: noether_charge(KEPLER, [x, y], t, "11"), TypeError, "generator"),
-        (lambda: noether_charge(KEPLER, [x, y], t, [1, None]), TypeError, "generator"),
-        (lambda: noether_charge(KEPLER, [x, y], t, sp.Matrix([1, 1])), TypeError, "generator"),
-        (lambda: noether_charge(KEPLER, [x, y], t, [1, 1], boundary_term="F"), TypeError, "boundary_term"),
-        (lambda: energy_function(KEPLER, [x, y], 0), TypeError, "time"),
-        (lambda: symmetry_defect(KEPLER, [x, y], t, [1, 2, 3]), ValueError, "generator"),
-        (lambda: conservation_defect(None, KEPLER, [x, y], t), TypeError, "charge"),
-        (lambda: relative_drift([0.0, 1.0]), ValueError, "values"),
-        (lambda: relative_drift([1.0]), ValueError, "values"),
-        (lambda: relative_drift("abc"), TypeError, "values"),
-    ],
-)
-def test_bad_input_names_the_argument(call, error, word):
-    with pytest.raises(error, match=word):
-        call()

@@ -182,22 +182,3 @@ def test_i2_i3_boundary_is_asymptotically_the_stated_line():
         b = brentq(lambda b, a=a: p23(a, b) / a**4, 0.5 * a, 3 * a, xtol=1e-14 * a)
         gaps.append(abs(b - (c * a + d)))
     assert gaps[2] < gaps[1] < gaps[0] < 0.05  # the gap shrinks like 1/a
-
-
-# --- validation ----------------------------------------------------------------------------------
-
-
-@pytest.mark.parametrize(
-    "bad", [None, "I33", 3.0, True, np.array([1.0]), sp.nan, sp.oo, sp.zoo * sp.Symbol("R_1", positive=True)]
-)
-def test_evaluate_at_refuses_a_bad_expression(bad):
-    with pytest.raises((TypeError, ValueError), match="expr"):
-        sym.evaluate_at(bad, THandle(1, 3, 1, 4))
-
-
-def test_evaluate_at_refuses_foreign_symbols_and_bad_handles():
-    with pytest.raises(ValueError, match="expr"):
-        sym.evaluate_at(S.a + S.R1, THandle(1, 3, 1, 4))
-    for bad in (None, "handle", (1, 3, 1, 4), 2.0):
-        with pytest.raises(TypeError, match="handle"):
-            sym.evaluate_at(sym.volume(), bad)
