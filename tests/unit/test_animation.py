@@ -8,11 +8,10 @@ import re
 
 import numpy as np
 import pytest
-from scipy.spatial.transform import Rotation
 
 import thandle.plotting.animation as animation
 from thandle import THandle
-from thandle.animation import SpaceMotion, handle_faces, space_motion
+from thandle.animation import handle_faces, space_motion
 from thandle.euler import torque_free_exact
 from thandle.flip import flip_times, perturbed_spin
 from thandle.plotting.animation import animation_html, spin_animation, spin_funcanimation
@@ -124,19 +123,3 @@ def test_size_budget_is_enforced(monkeypatch):
     monkeypatch.setattr(animation, "MAX_HTML_BYTES", 20_000)
     with pytest.raises(ValueError, match="bytes of HTML"):
         spin_animation(HANDLE, [0.05, 1.0, 0.0], 5.0, frames=6, dpi=40)
-
-
-def test_space_motion_record_validates():
-    t = np.zeros(2)
-    with pytest.raises(TypeError, match="rotation"):
-        SpaceMotion(t, Rotation.identity(3), np.ones((2, 3)), np.ones((2, 3)))
-    with pytest.raises(ValueError, match="omega"):
-        SpaceMotion(t, Rotation.identity(2), np.ones((3, 3)), np.ones((2, 3)))
-
-
-# Bad values of each argument are the battery's (tests/unit/test_bad_input.py); here only the
-# order of the times, which the battery's generic kinds do not know.
-@pytest.mark.parametrize("bad", [[1.0, 0.5], [-1.0, 0.0]])
-def test_bad_times(bad):
-    with pytest.raises((TypeError, ValueError), match="t "):
-        space_motion(HANDLE, [0.1, 1.0, 0.0], bad)

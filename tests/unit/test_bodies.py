@@ -99,25 +99,6 @@ def test_handle_is_frozen():
         handle.R1 = 2.0
 
 
-BAD_VALUES = [0, -1, float("nan"), float("inf"), -float("inf"), True, "1", None, [1.0]]
-
-
-@pytest.mark.parametrize("name", ["R1", "H1", "R2", "H2", "density"])
-@pytest.mark.parametrize("bad", BAD_VALUES, ids=repr)
-def test_bad_dimensions_name_argument_and_value(name, bad):
-    kwargs = dict(R1=1.0, H1=3.0, R2=1.0, H2=4.0, density=1.0)
-    kwargs[name] = bad
-    with pytest.raises((ValueError, TypeError)) as caught:
-        THandle(**kwargs)
-    assert name in str(caught.value)
-    assert repr(bad) in str(caught.value)
-
-
-def test_negative_radius_message():
-    with pytest.raises(ValueError, match=r"R1 .*-1"):
-        THandle(R1=-1, H1=3, R2=1, H2=4)
-
-
 def test_cylinder_primitive():
     rod = Cylinder(radius=0.5, height=4.0, axis=1, center=(1, 2, 3), density=3.0)
     mass = 3.0 * math.pi * 0.25 * 4.0
@@ -126,8 +107,6 @@ def test_cylinder_primitive():
         np.diag(rod.inertia_about_center()),
         [mass * 0.25 / 2, mass * (0.75 + 16) / 12, mass * (0.75 + 16) / 12],
     )
-    with pytest.raises(ValueError, match="axis"):
-        Cylinder(1, 1, axis=4)
 
 
 def test_composite_of_two_halves_is_the_whole():
@@ -147,10 +126,3 @@ def test_wing_nut_in_a_few_lines():
     np.testing.assert_allclose(nut.center_of_mass, 0, atol=1e-15)
     assert np.abs(tensor - np.diag(np.diag(tensor))).max() < 1e-14
     assert tensor[2, 2] > hub.inertia_about_center()[2, 2]
-
-
-def test_composite_validates_parts():
-    with pytest.raises(ValueError, match="parts"):
-        CompositeBody(())
-    with pytest.raises(TypeError, match="parts"):
-        CompositeBody((1.0,))

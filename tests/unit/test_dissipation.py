@@ -100,18 +100,8 @@ def test_a_single_time_and_a_later_start():
     assert np.allclose(late, full[1:], rtol=1e-10, atol=1e-12)
 
 
-@pytest.mark.parametrize(
-    ("arguments", "match"),
-    [
-        (dict(rate=-0.1), "rate must be non-negative"),
-        (dict(t=[0.0, 2.0, 1.0]), "t must be strictly increasing"),
-        (dict(t=[-1.0, 1.0]), "t must start at or after t = 0"),
-        (dict(I=[1.0, 1.0, 3.0]), "I must satisfy the triangle inequalities"),
-        (dict(I=[-1.0, 2.0, 2.0]), "I must contain three positive moments"),
-        (dict(omega0=[0.0, 0.0, 0.0]), "omega0 must not be the zero vector"),
-    ],
-)
-def test_bad_input_is_refused_with_a_clear_message(arguments, match):
-    valid = dict(I=[1.0, 2.0, 3.0], omega0=[0.3, 1.0, 0.2], t=[0.0, 1.0], rate=0.5)
-    with pytest.raises(ValueError, match=match):
-        relax(**{**valid, **arguments})
+# Bad values of each argument are the battery's (tests/unit/test_bad_input.py); here the
+# semantic one: moments that no rigid body has.
+def test_moments_breaking_the_triangle_inequality_are_refused():
+    with pytest.raises(ValueError, match="I must satisfy the triangle inequalities"):
+        relax([1.0, 1.0, 3.0], [0.3, 1.0, 0.2], [0.0, 1.0], 0.5)

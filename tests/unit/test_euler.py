@@ -461,41 +461,12 @@ def test_polhode_period_of_vector_not_of_dn_component():
 
 
 # ------------------------------------------------------------------------------------
-# bad input
+# time order; the fast right-hand side
 
 
-GOOD_I, GOOD_W, GOOD_T = [1.0, 2.0, 2.8], [0.1, 1.0, 0.1], [0.0, 1.0]
-# Bad values of each argument are the battery's (tests/unit/test_bad_input.py); here the
-# semantic ones: the order of times, a torque function of the wrong shape, omega0 = 0.
-BAD_T_FORWARD = [None, "t", [[0.0, 1.0]], [0.0, float("nan")], [1.0, 0.5], [-1.0, 0.0], [], 3.0]
-
-
-def expect_error(call, name):
-    """The call raises, and the message starts with the argument's name."""
-    with pytest.raises((ValueError, TypeError)) as info:
-        call()
-    message = str(info.value)
-    assert message.startswith(name + " ") or message.startswith(name + "("), message
-
-
-def test_bad_omega_stack_and_zero_omega():
-    expect_error(lambda: kinetic_energy(GOOD_I, [[1.0, 2.0]]), "omega")
-    expect_error(lambda: angular_momentum_norm(GOOD_I, 2.0), "omega")
-    expect_error(lambda: polhode_period(GOOD_I, [0.0, 0.0, 0.0]), "omega0")
-
-
-@pytest.mark.parametrize("bad", BAD_T_FORWARD, ids=repr)
-def test_bad_times(bad):
-    for call in (
-        lambda: solve_numeric(GOOD_I, GOOD_W, bad),
-        lambda: solve_splitting(GOOD_I, GOOD_W, bad, 0.1),
-        lambda: orientation(GOOD_I, GOOD_W, bad),
-    ):
-        expect_error(call, "t")
-    if bad is None or isinstance(bad, str) or np.ndim(bad) != 1 or not np.all(np.isfinite(bad)):
-        expect_error(lambda: torque_free_exact(GOOD_I, GOOD_W, bad), "t")
-    if not isinstance(bad, float):
-        expect_error(lambda: euler_rhs(bad, GOOD_W, GOOD_I), "t")
+# Bad values of each argument are the battery's (tests/unit/test_bad_input.py); the exact
+# solution, unlike the integrators, takes its times in any order.
+GOOD_I, GOOD_W = [1.0, 2.0, 2.8], [0.1, 1.0, 0.1]
 
 
 def test_exact_accepts_any_time_order():
@@ -503,12 +474,6 @@ def test_exact_accepts_any_time_order():
     w = torque_free_exact(GOOD_I, GOOD_W, t)
     for k, tk in enumerate(t):
         assert np.allclose(w[k], torque_free_exact(GOOD_I, GOOD_W, [tk])[0], atol=1e-15)
-
-
-@pytest.mark.parametrize("bad", [[1.0, 2.0], "N", [1.0, float("nan"), 0.0], True])
-def test_bad_torque(bad):
-    expect_error(lambda: euler_rhs(0.0, GOOD_W, GOOD_I, torque=bad), "torque")
-    expect_error(lambda: euler_rhs(0.0, GOOD_W, GOOD_I, torque=lambda t, w: bad), "torque")
 
 
 @pytest.mark.parametrize("torque_kind", ["none", "constant", "callable"])

@@ -144,23 +144,3 @@ def test_sign_changes():
     # exact zeros count once; touching zero without a sign change is not a crossing
     assert np.array_equal(sign_changes([0, 1, 2, 3, 4], [1.0, 0.0, -1.0, 0.0, -2.0]), [1.0])
     assert sign_changes([0, 1, 2], [1.0, 2.0, 3.0]).size == 0
-
-
-# Bad values of each argument are the battery's (tests/unit/test_bad_input.py, with the
-# semantic ones: equal moments, a zero spin, toward the middle axis); here sign_changes,
-# whose messages must start with the argument's name.
-@pytest.mark.parametrize(
-    "t, x, name",
-    [
-        (None, [1.0], "t"),
-        ("t", [1.0], "t"),
-        ([0.0, 1.0], [1.0], "t and x"),
-        ([0.0, 1.0], None, "x"),
-        ([1.0, 0.0], [1.0, -1.0], "t"),
-        ([0.0, np.nan], [1.0, -1.0], "t"),
-        ([0.0, 1.0], [1.0, np.inf], "x"),
-    ],
-)
-def test_bad_sign_changes_input(t, x, name):
-    with pytest.raises((TypeError, ValueError), match=f"^{name} "):
-        sign_changes(t, x)

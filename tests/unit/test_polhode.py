@@ -159,65 +159,25 @@ def test_ellipsoid_mesh():
     np.testing.assert_allclose(X**2 / 3 + Y**2 / 1 + Z**2 / 2, 4.0)
 
 
-BAD_NUMBERS = [None, "1", True, float("nan"), float("inf"), -1.0, 0.0]
-BAD_MOMENTS = [None, "abc", [1, 2], [1, 2, -3], [1, 1, 5], [1, 2, float("nan")], [[1, 2, 3]]]
-BAD_COUNTS = [None, 1.5, True, 1, -3, "10"]
+# Bad values of each argument are the battery's (tests/unit/test_bad_input.py); here the
+# semantic ones: moments no rigid body has, a J outside the range of T, the separatrix.
 
 
 @pytest.mark.parametrize(
-    "call, name",
+    "call",
     [
-        (lambda v: fixed_points(v, 1.0), "I"),
-        (lambda v: polhode(v, 1.0, 1.0), "I"),
-        (lambda v: separatrices(v, 1.0), "I"),
-        (lambda v: polhode_family(v, 1.0), "I"),
-        (lambda v: momentum_bounds(v, 1.0), "I"),
-        (lambda v: encircled_axis(v, 1.0, 1.0), "I"),
-        (lambda v: energy_ellipsoid_surface(v, 1.0), "I"),
+        lambda I: fixed_points(I, 1.0),
+        lambda I: polhode(I, 1.0, 1.0),
+        lambda I: separatrices(I, 1.0),
+        lambda I: polhode_family(I, 1.0),
+        lambda I: momentum_bounds(I, 1.0),
+        lambda I: encircled_axis(I, 1.0, 1.0),
+        lambda I: energy_ellipsoid_surface(I, 1.0),
     ],
 )
-@pytest.mark.parametrize("value", BAD_MOMENTS, ids=repr)
-def test_bad_moments_raise_naming_I(call, name, value):
-    with pytest.raises((TypeError, ValueError), match=rf"^{name} "):
-        call(value)
-
-
-@pytest.mark.parametrize(
-    "call, name",
-    [
-        (lambda v: fixed_points([1, 2, 3], v), "T"),
-        (lambda v: polhode([1, 2, 3], v, 1.7), "T"),
-        (lambda v: separatrices([1, 2, 3], v), "T"),
-        (lambda v: polhode_family([1, 2, 3], v), "T"),
-        (lambda v: momentum_bounds([1, 2, 3], v), "T"),
-        (lambda v: encircled_axis([1, 2, 3], v, 1.7), "T"),
-        (lambda v: energy_ellipsoid_surface([1, 2, 3], v), "T"),
-        (lambda v: polhode([1, 2, 3], 0.5, v), "J"),
-        (lambda v: encircled_axis([1, 2, 3], 0.5, v), "J"),
-    ],
-)
-@pytest.mark.parametrize("value", BAD_NUMBERS, ids=repr)
-def test_bad_numbers_raise_naming_the_argument(call, name, value):
-    with pytest.raises((TypeError, ValueError), match=rf"^{name} "):
-        call(value)
-
-
-@pytest.mark.parametrize(
-    "call, name",
-    [
-        (lambda v: polhode([1, 2, 3], 0.5, 1.7, n=v), "n"),
-        (lambda v: separatrices([1, 2, 3], 0.5, n=v), "n"),
-        (lambda v: polhode_family([1, 2, 3], 0.5, per_regime=v), "per_regime"),
-        (lambda v: polhode_family([1, 2, 3], 0.5, n=v), "n"),
-        (lambda v: energy_ellipsoid_surface([1, 2, 3], 0.5, n=v), "n"),
-    ],
-)
-@pytest.mark.parametrize("value", BAD_COUNTS, ids=repr)
-def test_bad_counts_raise_naming_the_argument(call, name, value):
-    if name == "per_regime" and value == 1:
-        return  # one curve per side is allowed
-    with pytest.raises((TypeError, ValueError), match=rf"^{name} "):
-        call(value)
+def test_moments_breaking_the_triangle_inequality_are_refused(call):
+    with pytest.raises(ValueError, match="^I must satisfy the triangle inequalities"):
+        call([1.0, 1.0, 5.0])
 
 
 @pytest.mark.parametrize("J", [0.5, 1.0 - 1e-6, np.sqrt(3.0) + 1e-6, 5.0])

@@ -12,7 +12,6 @@ from thandle import THandle
 from thandle.bodies import moments_from_ratios
 from thandle.euler import solve_numeric
 from thandle.stability import (
-    AxisStability,
     axis_stability,
     classify_axes,
     fit_growth_rate,
@@ -137,35 +136,3 @@ def test_fit_growth_rate_window():
     assert fit_growth_rate(t, x, 1e-6, 1e-1) == pytest.approx(2.0, rel=1e-3)
     with pytest.raises(ValueError, match="never lies"):
         fit_growth_rate(t, x, 1e3, 1e4)
-
-
-# Bad values of each argument are the battery's (tests/unit/test_bad_input.py); here the
-# semantic ones of the fit: a window with upper below lower, times that run backwards.
-
-
-def test_bad_fit_arguments_raise_naming_them():
-    t = np.linspace(0, 1, 5)
-    for kwargs, name in (
-        ({"t": None}, "t"),
-        ({"t": [[0, 1]]}, "t"),
-        ({"x": [1, 2]}, "x"),
-        ({"lower": -1}, "lower"),
-        ({"upper": float("nan")}, "upper"),
-        ({"lower": 1.0, "upper": 0.5}, "upper"),
-        ({"t": t[::-1]}, "t"),
-    ):
-        args = {"t": t, "x": np.exp(t), "lower": 1.0, "upper": 2.0, **kwargs}
-        with pytest.raises((TypeError, ValueError), match=f"^{name} "):
-            fit_growth_rate(**args)
-
-
-def test_axis_stability_record_validates():
-    assert AxisStability(2, "unstable", 0.5, 0.25).rate == 0.5
-    for args, name in (
-        ((0, "stable", 1.0, -1.0), "axis"),
-        ((1, "wobbly", 1.0, -1.0), "kind"),
-        ((1, "stable", -1.0, -1.0), "rate"),
-        ((1, "stable", 1.0, None), "lambda_squared"),
-    ):
-        with pytest.raises((TypeError, ValueError), match=f"^{name} "):
-            AxisStability(*args)

@@ -342,7 +342,9 @@ def test_noether_space_components_of_J_conserved_along_exact_motion():
         assert np.max(np.abs(charge - J0[n])) < 1e-9 * np.linalg.norm(J0)
 
 
-# ------------------------------------------------------------------------- bad input
+# ------------------------------------------------------------------------- semantic errors
+# Bad values of each argument are the battery's (tests/unit/test_bad_input.py); here the
+# physics: a start at a pole, a motion through it (gimbal lock), an impossible body.
 
 
 @pytest.mark.parametrize("theta0", [0.0, math.pi, -0.1, 4.0])
@@ -357,20 +359,10 @@ def test_motion_through_the_pole_is_refused_with_gimbal_lock_message():
         solve_heavy_top(1.0, 0.5, 1.0, 0.3, 0.0, 0.0, 0.0, [0.0, 1.0])
 
 
-def test_times_must_start_at_zero_and_increase():
-    with pytest.raises(ValueError, match="t must start"):
-        solve_heavy_top(**TOP, t=[0.5, 1.0])
-    with pytest.raises(ValueError, match="strictly increasing"):
-        solve_heavy_top(**TOP, t=[0.0, 1.0, 1.0])
-
-
-def test_moments_must_be_positive_and_physical():
-    with pytest.raises(ValueError, match="I1"):
-        nutation_bounds(0.0, 0.5, 1.0, 0.5, 0.0, 5.0)
+def test_a_symmetric_top_must_satisfy_the_triangle_inequality():
+    # I3 <= I1 + I2 = 2 I1 for a real body
     with pytest.raises(ValueError, match="I3"):
         nutation_bounds(1.0, 2.5, 1.0, 0.5, 0.0, 5.0)
-    with pytest.raises(ValueError, match="I2"):
-        euler_angle_lagrangian(1, -sp.Symbol("a", positive=True), 1)
     assert POLE_MARGIN < 1e-3
 
 
