@@ -218,8 +218,11 @@ def flip_times(I, omega0, t_max) -> np.ndarray:
     array([12.1166, 36.3499, 60.5832])
     """
     moments, q = _distinct_moments(I)
-    w0 = nonzero_vector3("omega0", omega0)
-    t_max = positive_number("t_max", t_max)
+    return _flip_times(moments, q, nonzero_vector3("omega0", omega0), positive_number("t_max", t_max))
+
+
+def _flip_times(moments: np.ndarray, q: int, w0: np.ndarray, t_max: float) -> np.ndarray:
+    """:func:`flip_times` on checked arguments (q the index 0, 1, 2 of the middle axis)."""
     interval = _flip_interval(moments, w0)
     if not math.isfinite(interval):
         return np.empty(0)

@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .._validation import principal_moments_array, real_array, real_number
+from .._validation import real_array, real_number
 from .style import AXIS_COLORS, PALETTE, new_figure
 
 __all__ = ["plot_exact_vs_numeric", "plot_flip_scaling"]
@@ -113,11 +113,18 @@ def plot_flip_scaling(I, epsilon, spins, spin=1.0, spin_epsilons=(1e-2, 1e-4, 1e
     >>> fig.axes[0].get_xlabel(), fig.axes[1].get_xscale()
     ('$\\ln(1/\\varepsilon)$', 'log')
     """
-    from .._moments import middle_axis_index
-    from ..flip import flip_interval, flip_interval_estimate, flip_times, perturbed_spin
-    from ..stability import axis_stability
+    from .._moments import EQUAL_MOMENTS_RTOL
+    from ..flip import (
+        _distinct_moments,
+        _flip_interval,
+        _flip_interval_estimate,
+        _flip_times,
+        _perturbed_spin,
+        _toward,
+    )
+    from ..stability import _axis_stability
 
-    moments = principal_moments_array("I", I)
+    moments, middle = _distinct_moments(I)
     eps = real_array("epsilon", epsilon, shape=(None,))
     rates = real_array("spins", spins, shape=(None,))
     spin = real_number("spin", spin)
@@ -130,14 +137,15 @@ def plot_flip_scaling(I, epsilon, spins, spin=1.0, spin_epsilons=(1e-2, 1e-4, 1e
     if spin <= 0:
         raise ValueError(f"spin must be a positive spin rate, got {spin!r}")
 
-    intervals = np.array([flip_interval(moments, perturbed_spin(moments, spin, e)) for e in eps])
-    firsts = np.array(
-        [flip_times(moments, perturbed_spin(moments, spin, e), 2 * T)[0] for e, T in zip(eps, intervals)]
-    )
+    # checked once above; the kernels of thandle.flip do the work (q, j: 1-based axes)
+    q = middle + 1
+    j = _toward(moments, q, None)
+    starts = [_perturbed_spin(q, j, spin, e) for e in eps]
+    intervals = np.array([_flip_interval(moments, w0) for w0 in starts])
+    firsts = np.array([_flip_times(moments, middle, w0, 2 * T)[0] for w0, T in zip(starts, intervals)])
     fine = np.geomspace(eps.min(), eps.max(), 50)
-    estimate = np.array([flip_interval_estimate(moments, spin, e) for e in fine])
-    q = middle_axis_index(moments) + 1
-    rate = axis_stability(moments, q, spin).rate
+    estimate = np.array([_flip_interval_estimate(moments, q, j, spin, e) for e in fine])
+    rate = _axis_stability(moments, q, spin, EQUAL_MOMENTS_RTOL).rate
 
     fig, (left, right) = new_figure(1, 2, figsize=(7.2, 3.4))
     x = np.log(1.0 / eps)
@@ -161,7 +169,7 @@ def plot_flip_scaling(I, epsilon, spins, spin=1.0, spin_epsilons=(1e-2, 1e-4, 1e
 
     styles = ("-", "--", ":", "-.")
     for index, e in enumerate(curves):
-        T = np.array([flip_interval(moments, perturbed_spin(moments, w, e)) for w in rates])
+        T = np.array([_flip_interval(moments, _perturbed_spin(q, j, w, e)) for w in rates])
         right.loglog(
             rates,
             T,
