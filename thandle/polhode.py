@@ -156,7 +156,12 @@ def encircled_axis(I, T, J) -> int:
     0
     """
     moments, energy, order = _setup(I, T)
-    J = _check_J(J, moments, energy, order)
+    return _encircled_axis(moments, energy, _check_J(J, moments, energy, order))
+
+
+def _encircled_axis(moments: np.ndarray, energy: float, J: float) -> int:
+    """:func:`encircled_axis` on checked arguments (J within :func:`momentum_bounds`)."""
+    order = np.argsort(moments, kind="stable")
     regime = _regime(J**2, moments, energy, order)
     return {1: int(order[2]) + 1, -1: int(order[0]) + 1, 0: 0}[regime]
 
@@ -209,10 +214,15 @@ def polhode(I, T, J, n: int = 200) -> np.ndarray:
     moments, energy, order = _setup(I, T)
     J = _check_J(J, moments, energy, order)
     n = count("n", n, minimum=2)
-    regime = _regime(J**2, moments, energy, order)
-    if regime == 0:
+    if _regime(J**2, moments, energy, order) == 0:
         raise ValueError(f"J = {J!r} is on the separatrix J^2 = 2 T I_mid; use separatrices()")
-    p = order[2] if regime > 0 else order[0]
+    return _polhode(moments, energy, J, n)
+
+
+def _polhode(moments: np.ndarray, energy: float, J: float, n: int) -> np.ndarray:
+    """:func:`polhode` on checked arguments (J within the bounds, off the separatrix)."""
+    order = np.argsort(moments, kind="stable")
+    p = order[2] if _regime(J**2, moments, energy, order) > 0 else order[0]
     q, r = (k for k in range(3) if k != p)
     inverse = 1.0 / moments
     rhs = 2 * energy - J**2 * inverse[p]
@@ -325,7 +335,7 @@ def polhode_family(I, T, per_regime: int = 4, n: int = 200):
     fractions = np.arange(1, per_regime + 1) / (per_regime + 1)
     squares = [lo + (hi - lo) * fractions for lo, hi in ((low, mid), (mid, high)) if hi - lo > _RTOL * high]
     J = np.sqrt(np.concatenate(squares)) if squares else np.empty(0)
-    curves = np.array([polhode(moments, energy, value, n) for value in J]).reshape(len(J), 2, n, 3)
+    curves = np.array([_polhode(moments, energy, value, n) for value in J]).reshape(len(J), 2, n, 3)
     return J, curves
 
 

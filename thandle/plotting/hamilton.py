@@ -15,7 +15,7 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from .._validation import count, positive_number, principal_moments_array, real_array
-from ..polhode import encircled_axis, polhode, separatrices
+from ..polhode import _encircled_axis, _polhode, separatrices
 from ..stability import classify_axes
 from .style import AXIS_COLORS, PALETTE, _draw_separatrices, _mark_axis_points, new_figure
 
@@ -154,8 +154,8 @@ def plot_momentum_sphere_portrait(
     fractions = np.linspace(0.0, 1.0, per_regime + 2)[1:-1]
     energies = list(T_low + (T_mid - T_low) * fractions) + list(T_mid + (T_high - T_mid) * fractions)
     for T in energies:
-        colour = AXIS_COLORS[encircled_axis(moments, T, J)]
-        for branch in polhode(moments, T, J, n):
+        colour = AXIS_COLORS[_encircled_axis(moments, T, J)]  # checked: T between the bounds of J
+        for branch in _polhode(moments, T, J, n):
             ax.plot(*branch.T, color=colour, linewidth=1.3)
     _draw_separatrices(ax, separatrices(moments, T_mid, n), "separatrix: heteroclinic orbits", linewidth=1.8)
     for status in classify_axes(moments):

@@ -23,7 +23,7 @@ from .._validation import (
     text,
 )
 from ..poinsot import _check, _frame, _herpolhode, _rotations
-from ..polhode import polhode, separatrices
+from ..polhode import _polhode, separatrices
 from ..stability import classify_axes
 from .animation import animation_html
 from .style import AXIS_COLORS, PALETTE, _draw_separatrices, _mark_axis_points, new_figure
@@ -99,7 +99,7 @@ def plot_energy_on_sphere(I, J=1.0, levels=7, n=200, elev=22.0, azim=35.0):
     fractions = (np.arange(1, levels + 1) - 0.5) / levels
     for T in np.concatenate([T_low + fractions * (T_mid - T_low), T_mid + fractions * (T_high - T_mid)]):
         J_T = J  # the level curve T on the sphere |J| = J is the polhode (T, J)
-        curves = polhode(moments, T, J_T, n)
+        curves = _polhode(moments, T, J_T, n)  # checked: T strictly inside the range of J
         encircled = order[2] if J**2 > 2 * T * moments[order[1]] else order[0]
         for branch in curves:
             ax.plot(*branch.T, color=AXIS_COLORS[int(encircled) + 1], linewidth=1.3)

@@ -16,9 +16,9 @@ from collections.abc import Mapping
 
 import numpy as np
 
-from .._validation import positive_number, real_array
+from .._validation import positive_number, principal_moments_array, real_array
 from ..polhode import (
-    encircled_axis,
+    _encircled_axis,
     energy_ellipsoid_surface,
     fixed_points,
     polhode,
@@ -82,17 +82,18 @@ def plot_polhodes(I, T, per_regime: int = 4, n: int = 200, elev: float = 22.0, a
         Polhodes are coloured by the axis they encircle; the separatrices are
         black; stable fixed points are circles, unstable ones crosses.
     """
-    J_values, curves = polhode_family(I, T, per_regime, n)
-    seps = separatrices(I, T, n)
+    moments, energy = principal_moments_array("I", I), positive_number("T", T)
+    J_values, curves = polhode_family(moments, energy, per_regime, n)
+    seps = separatrices(moments, energy, n)
     fig, ax = new_figure(figsize=(6.4, 6.0), projection="3d")
-    X, Y, Z = energy_ellipsoid_surface(I, T, 40)
+    X, Y, Z = energy_ellipsoid_surface(moments, energy, 40)
     ax.plot_surface(X, Y, Z, color=PALETTE["sky"], alpha=0.12, linewidth=0, shade=False)
     for value, pair in zip(J_values, curves):
-        colour = AXIS_COLORS[encircled_axis(I, T, value)]
+        colour = AXIS_COLORS[_encircled_axis(moments, energy, value)]  # J of the family: in range
         for branch in pair:
             ax.plot(*branch.T, color=colour, linewidth=1.4)
     _draw_separatrices(ax, seps, "separatrix $J^2 = 2TI_\\mathrm{mid}$")
-    _draw_fixed_points(ax, I, T)
+    _draw_fixed_points(ax, moments, energy)
     _equal_limits(ax, float(max(np.abs(X).max(), np.abs(Y).max(), np.abs(Z).max())) * 1.05)
     _label_J(ax)
     ax.view_init(elev=elev, azim=azim)
