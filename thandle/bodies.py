@@ -335,6 +335,11 @@ def moments_from_ratios(a, b) -> np.ndarray:
         a, b = np.broadcast_arrays(a, b)
     except ValueError:
         raise ValueError(f"a and b must broadcast to one shape, got shapes {a.shape} and {b.shape}") from None
+    return _moments_from_ratios(a, b)
+
+
+def _moments_from_ratios(a, b) -> np.ndarray:
+    """:func:`moments_from_ratios` on checked arguments (positive floats or arrays that broadcast)."""
     common = a**4 + 4 * a**3 * b + 3 * a**2 * (4 * b + 1)
     i1 = (common + a * b * (b**2 + 18) + b**2 * (b**2 + 3)) / (a + b)
     i2 = (common + 21 * a * b + 6 * b**2) / (a + b)

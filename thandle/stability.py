@@ -22,7 +22,7 @@ from ._validation import (
     real_array,
     real_number,
 )
-from .bodies import moments_from_ratios
+from .bodies import _moments_from_ratios, moments_from_ratios
 
 # AxisStability (the record axis_stability returns) is importable but, as a result
 # record rather than an entry point, not listed here.
@@ -58,6 +58,11 @@ def intermediate_axis_map(a, b, rtol: float = EQUAL_MOMENTS_RTOL) -> np.ndarray:
     """
     rtol = nonnegative_number("rtol", rtol)
     return middle_axes(moments_from_ratios(a, b), rtol) + 1
+
+
+def _intermediate_axis_map(a, b, rtol: float = EQUAL_MOMENTS_RTOL) -> np.ndarray:
+    """:func:`intermediate_axis_map` on checked arguments (positive, broadcasting a and b)."""
+    return middle_axes(_moments_from_ratios(a, b), rtol) + 1
 
 
 @dataclass(frozen=True)
