@@ -277,9 +277,16 @@ def motion_views(body, axis=2, epsilon=0.01, spin=_SPIN) -> MotionViews:
     """
     if not isinstance(body, BodyViews):
         raise TypeError(f"body must be a BodyViews from body_views(), got {body!r}")
-    k = body_axis("axis", axis)
-    eps = fraction("epsilon", epsilon)
-    spin = nonzero_number("spin", spin)
+    return _motion_views(body, *_check_spin(axis, epsilon, spin))
+
+
+def _check_spin(axis, epsilon, spin) -> tuple[int, float, float]:
+    """The checked axis, tip and spin rate of :func:`motion_views`."""
+    return body_axis("axis", axis), fraction("epsilon", epsilon), nonzero_number("spin", spin)
+
+
+def _motion_views(body: BodyViews, k: int, eps: float, spin: float) -> MotionViews:
+    """:func:`motion_views` on checked arguments."""
     moments = np.asarray(body.moments)
     others = [j for j in (1, 2, 3) if j != k]
     toward = max(others, key=lambda j: moments[j - 1])
@@ -354,7 +361,14 @@ def explorer_views(
     Near a boundary of the map: I1 and I2 differ by only 0.037 %, so any wobble grows slowly and flips
     are far apart.
     """
-    return ExplorerViews(body_views(a, b, R), motion_views(body_views(a, b, R), axis, epsilon, spin))
+    a, b, R = positive_number("a", a), positive_number("b", b), positive_number("R", R)
+    return _explorer_views(a, b, R, *_check_spin(axis, epsilon, spin))
+
+
+def _explorer_views(a: float, b: float, R: float, k: int, eps: float, spin: float) -> ExplorerViews:
+    """:func:`explorer_views` on checked arguments."""
+    body = _body_views(a, b, R)
+    return ExplorerViews(body, _motion_views(body, k, eps, spin))
 
 
 def _time(seconds: float) -> str:

@@ -35,7 +35,7 @@ import numpy as np
 from matplotlib.ticker import MaxNLocator
 
 from .._validation import count, positive_number, real_array
-from ..explorer_model import ExplorerViews, explorer_views
+from ..explorer_model import ExplorerViews, _explorer_views, explorer_views
 from .regions import intermediate_axis_figure
 from .style import AXIS_COLORS, PALETTE, new_figure
 
@@ -95,13 +95,18 @@ def is_explorer_artist(artist) -> bool:
     """
     if not hasattr(artist, "get_gid"):
         raise TypeError(f"artist must be a matplotlib Artist, got {artist!r}")
+    return _is_explorer_artist(artist)
+
+
+def _is_explorer_artist(artist) -> bool:
+    """:func:`is_explorer_artist` of an artist known to be one (the children of an Axes)."""
     gid = artist.get_gid()
     return isinstance(gid, str) and gid.startswith(_GID)
 
 
 def _clear(ax) -> None:
     for artist in list(ax.get_children()):
-        if is_explorer_artist(artist):
+        if _is_explorer_artist(artist):
             artist.remove()
 
 
@@ -265,8 +270,12 @@ def draw_region_marker(ax, views):
     >>> [line.get_xydata()[0].tolist() for line in ax.get_lines()]
     [[3.0, 4.0]]
     """
-    ax = _axes("ax", ax, three_d=False)
-    body = _views(views).body
+    return _draw_region_marker(_axes("ax", ax, three_d=False), _views(views))
+
+
+def _draw_region_marker(ax, views: ExplorerViews):
+    """:func:`draw_region_marker` on checked arguments (a 2D Axes, an ExplorerViews)."""
+    body = views.body
     _clear(ax)
     colour = AXIS_COLORS.get(body.intermediate, "white")
     label = (
@@ -340,7 +349,7 @@ def region_figure(views, figsize=(6.4, 4.2), dpi=72):
     ax.set_axis_off()
     ax.patch.set_alpha(0.0)
     _show_background(fig, image)
-    draw_region_marker(ax, views)
+    _draw_region_marker(ax, views)
     return fig
 
 
@@ -373,8 +382,11 @@ def draw_polhode_view(ax, views, mesh=True):
     >>> heading(ax).splitlines()[0]
     'polhodes; current trajectory in black'
     """
-    ax = _axes("ax", ax, three_d=True)
-    views = _views(views)
+    return _draw_polhode_view(_axes("ax", ax, three_d=True), _views(views), mesh)
+
+
+def _draw_polhode_view(ax, views: ExplorerViews, mesh: bool = True):
+    """:func:`draw_polhode_view` on checked arguments (a 3D Axes, an ExplorerViews)."""
     body, motion = views.body, views.motion
     semi = np.sqrt(np.asarray(body.moments))
     reach = 1.05 * float(semi.max())
@@ -468,7 +480,7 @@ def polhode_figure(views, figsize=(4.6, 4.2), dpi=72, elev=22.0, azim=35.0):
     fig, ax = new_figure(figsize=figsize, projection="3d")
     fig.set_dpi(dpi)
     ax.view_init(elev=elev, azim=azim)
-    draw_polhode_view(ax, views)
+    _draw_polhode_view(ax, views)
     return fig
 
 
@@ -496,8 +508,11 @@ def draw_omega_view(ax, views):
     >>> heading(ax)
     'flips every 24.23 s (predicted 24.23 s)'
     """
-    ax = _axes("ax", ax, three_d=False)
-    views = _views(views)
+    return _draw_omega_view(_axes("ax", ax, three_d=False), _views(views))
+
+
+def _draw_omega_view(ax, views: ExplorerViews):
+    """:func:`draw_omega_view` on checked arguments (a 2D Axes, an ExplorerViews)."""
     motion = views.motion
     t, omega = np.asarray(motion.t), np.asarray(motion.omega)
     for k, artist in enumerate(_pool(ax, "omega", 3, lambda: ax.plot([], [], linewidth=1.4)[0]), start=1):
@@ -566,7 +581,7 @@ def omega_figure(views, figsize=(6.4, 3.0), dpi=72):
     size = tuple(figsize)
     fig, ax = new_figure(figsize=size)
     fig.set_dpi(dpi)
-    draw_omega_view(ax, views)
+    _draw_omega_view(ax, views)
     return fig
 
 
@@ -640,10 +655,13 @@ def sweep_animation(b_values, a=3.0, axis=2, epsilon=0.01, figsize=(8.0, 3.6), d
     ax3d = fig.add_axes((0.56, 0.0, 0.44, 0.86), projection="3d")
     ax3d.view_init(elev=22.0, azim=35.0)
 
+    R, motion = first.body.R, first.motion  # checked: the radius, axis, tip and spin of every frame
+
     def draw(index):
-        views = first if index == 0 else explorer_views(a, float(b_values[index]), axis=axis, epsilon=epsilon)
-        draw_region_marker(overlay, views)
-        draw_polhode_view(ax3d, views)
+        b = float(b_values[index])
+        views = first if index == 0 else _explorer_views(a, b, R, motion.axis, motion.epsilon, motion.spin)
+        _draw_region_marker(overlay, views)
+        _draw_polhode_view(ax3d, views)
         return []
 
     draw(0)
