@@ -286,6 +286,11 @@ def path_family(true_path, variation, epsilons) -> np.ndarray:
     array([[0. , 0.5, 1. ],
            [0. , 1. , 1. ]])
     """
+    return _path_family(*_check_family(true_path, variation, epsilons))
+
+
+def _check_family(true_path, variation, epsilons) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The checked arguments of :func:`path_family`."""
     true_path = real_array("true_path", true_path, shape=(None, None))
     variation = real_array("variation", variation, shape=(None, None))
     if variation.shape != true_path.shape:
@@ -300,6 +305,11 @@ def path_family(true_path, variation, epsilons) -> np.ndarray:
             f"variation must vanish at both end points (fixed ends), got {variation[0]!r} and "
             f"{variation[-1]!r}"
         )
+    return true_path, variation, epsilons
+
+
+def _path_family(true_path: np.ndarray, variation: np.ndarray, epsilons: np.ndarray) -> np.ndarray:
+    """:func:`path_family` on checked arguments."""
     return true_path[None] + epsilons[:, None, None] * variation[None]
 
 
@@ -323,9 +333,11 @@ def family_actions(
     """
     grid = check_time_grid("grid", grid)
     rule_points = _check_rule(rule)
-    family = path_family(true_path, variation, epsilons)
+    true_path, variation, epsilons = _check_family(true_path, variation, epsilons)
     nl = _numeric(lagrangian, coordinates, time, parameters)
-    return np.array([_action(nl, grid, _check_path("true_path", p, grid, nl.n), rule_points) for p in family])
+    _check_path("true_path", true_path, grid, nl.n)  # once: every path of the family has its shape
+    family = _path_family(true_path, variation, epsilons)
+    return np.array([_action(nl, grid, path, rule_points) for path in family])
 
 
 def stationary_path(
