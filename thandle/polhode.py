@@ -364,8 +364,16 @@ def energy_ellipsoid_surface(I, T, n: int = 40):
     """
     moments, energy, _ = _setup(I, T)
     n = count("n", n, minimum=2)
-    semi = np.sqrt(2 * energy * moments)
-    polar, azimuth = np.meshgrid(np.linspace(0, np.pi, n), np.linspace(0, 2 * np.pi, n), indexing="ij")
+    return _ellipsoid_mesh(np.sqrt(2 * energy * moments), n, n)
+
+
+def _ellipsoid_mesh(semi, n_polar: int, n_azimuth: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Mesh points X, Y, Z of the ellipsoid with semi-axes ``semi`` along x1, x2, x3 (a sphere
+    when they are equal), shape (n_polar, n_azimuth): the polar angle from +x3 varies down
+    the rows, the azimuth from +x1 along them."""
+    polar, azimuth = np.meshgrid(
+        np.linspace(0, np.pi, n_polar), np.linspace(0, 2 * np.pi, n_azimuth), indexing="ij"
+    )
     X = semi[0] * np.sin(polar) * np.cos(azimuth)
     Y = semi[1] * np.sin(polar) * np.sin(azimuth)
     Z = semi[2] * np.cos(polar)

@@ -15,7 +15,7 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from .._validation import count, positive_number, principal_moments_array, real_array
-from ..polhode import _encircled_axis, _polhode, separatrices
+from ..polhode import _ellipsoid_mesh, _encircled_axis, _polhode, separatrices
 from ..stability import classify_axes
 from .style import AXIS_COLORS, PALETTE, _draw_separatrices, _mark_axis_points, new_figure
 
@@ -92,11 +92,8 @@ def plot_pendulum_phase_portrait(omega0: float = 1.0, levels: int = 9, n: int = 
 
 
 def _sphere(ax, radius: float) -> None:
-    polar, azimuth = np.meshgrid(np.linspace(0, np.pi, 25), np.linspace(0, 2 * np.pi, 37), indexing="ij")
     ax.plot_surface(
-        radius * np.sin(polar) * np.cos(azimuth),
-        radius * np.sin(polar) * np.sin(azimuth),
-        radius * np.cos(polar),
+        *_ellipsoid_mesh((radius, radius, radius), 25, 37),
         color=PALETTE["sky"],
         alpha=0.12,
         linewidth=0,

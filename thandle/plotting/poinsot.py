@@ -23,7 +23,7 @@ from .._validation import (
     text,
 )
 from ..poinsot import _check, _frame, _herpolhode, _rotations
-from ..polhode import _polhode, separatrices
+from ..polhode import _ellipsoid_mesh, _polhode, separatrices
 from ..stability import classify_axes
 from .animation import animation_html
 from .style import AXIS_COLORS, PALETTE, _draw_separatrices, _mark_axis_points, new_figure
@@ -81,8 +81,7 @@ def plot_energy_on_sphere(I, J=1.0, levels=7, n=200, elev=22.0, azim=35.0):
     order = np.argsort(moments)
     T_low, T_mid, T_high = (J**2 / (2 * moments[k]) for k in order[::-1])
     fig, ax = new_figure(figsize=(6.4, 5.6), projection="3d")
-    u, v = np.meshgrid(np.linspace(0.0, 2 * np.pi, 73), np.linspace(0.0, np.pi, 37))
-    X, Y, Z = J * np.cos(u) * np.sin(v), J * np.sin(u) * np.sin(v), J * np.cos(v)
+    X, Y, Z = _ellipsoid_mesh((J, J, J), 37, 73)
     energy = 0.5 * (X**2 / moments[0] + Y**2 / moments[1] + Z**2 / moments[2])
     norm = Normalize(T_low, T_high)
     ax.plot_surface(

@@ -18,6 +18,7 @@ import numpy as np
 
 from .._validation import positive_number, principal_moments_array, real_array
 from ..polhode import (
+    _ellipsoid_mesh,
     _encircled_axis,
     energy_ellipsoid_surface,
     fixed_points,
@@ -128,11 +129,8 @@ def plot_sphere_meets_ellipsoid(I, T, J, n: int = 200, elev: float = 22.0, azim:
     fig, ax = new_figure(figsize=(6.4, 6.0), projection="3d")
     X, Y, Z = energy_ellipsoid_surface(I, T, 40)
     ax.plot_surface(X, Y, Z, color=PALETTE["sky"], alpha=0.18, linewidth=0, shade=False)
-    polar, azimuth = np.meshgrid(np.linspace(0, np.pi, 30), np.linspace(0, 2 * np.pi, 30), indexing="ij")
     ax.plot_wireframe(
-        J * np.sin(polar) * np.cos(azimuth),
-        J * np.sin(polar) * np.sin(azimuth),
-        J * np.cos(polar),
+        *_ellipsoid_mesh((J, J, J), 30, 30),
         color=PALETTE["orange"],
         linewidth=0.4,
         alpha=0.6,
