@@ -10,7 +10,7 @@ intermediate axis, omega0 = (1e-3, 1, 0) rad/s, it prints the median times of
 from __future__ import annotations
 
 import numpy as np
-from timing import median_time
+from timing import median_time, print_results
 
 from thandle import THandle
 from thandle.euler import orientation, polhode_period
@@ -35,9 +35,4 @@ def run(repeat: int = 5) -> dict:
 
 
 if __name__ == "__main__":
-    for name, value in run().items():
-        print(
-            f"{name:60s} {value['median_s'] * 1e3:9.2f} ms"
-            if isinstance(value, dict)
-            else f"{name:60s} {value}"
-        )
+    print_results(run())

@@ -16,7 +16,7 @@ import statistics
 import threading
 from pathlib import Path
 
-from timing import ROOT
+from timing import ROOT, print_results
 
 HTML = ROOT / "_build" / "html"
 CHROMIUM = Path("/usr/bin/chromium")
@@ -94,9 +94,4 @@ def run() -> dict:
 
 
 if __name__ == "__main__":
-    for name, value in run().items():
-        print(
-            f"{name:60s} {value['median_s'] * 1e3:.2f} ms"
-            if isinstance(value, dict)
-            else f"{name:60s} {value}"
-        )
+    print_results(run())

@@ -27,7 +27,6 @@ from __future__ import annotations
 
 import itertools
 import os
-import statistics
 import sys
 import time
 from pathlib import Path
@@ -44,21 +43,9 @@ TARGET_REDRAW_S = 100e-3
 REPEAT = 15
 
 
-def _cpu_time(function, repeat: int = REPEAT, warmup: int = 2) -> dict:
-    """Like ``timing.median_time`` but with the process's CPU time."""
-    for _ in range(warmup):
-        function()
-    runs = []
-    for _ in range(repeat):
-        start = time.process_time()
-        function()
-        runs.append(time.process_time() - start)
-    return {"median_s": statistics.median(runs), "runs_s": runs}
-
-
 def _both(results: dict, name: str, function) -> None:
     results[name] = median_time(function, repeat=REPEAT, warmup=2)
-    results[name + " [cpu]"] = _cpu_time(function)
+    results[name + " [cpu]"] = median_time(function, repeat=REPEAT, warmup=2, clock=time.process_time)
 
 
 def _cycling(values):

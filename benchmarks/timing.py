@@ -5,22 +5,37 @@ from __future__ import annotations
 import statistics
 import subprocess
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 
 
-def median_time(function: Callable[[], object], repeat: int = 5, warmup: int = 1) -> dict:
-    """Run ``function`` ``warmup`` times untimed, then ``repeat`` times; seconds."""
+def median_time(
+    function: Callable[[], object],
+    repeat: int = 5,
+    warmup: int = 1,
+    clock: Callable[[], float] = time.perf_counter,
+) -> dict:
+    """Run ``function`` ``warmup`` times untimed, then ``repeat`` times; seconds of ``clock``
+    (wall time by default; ``time.process_time`` gives this process's CPU time)."""
     for _ in range(warmup):
         function()
     runs = []
     for _ in range(repeat):
-        start = time.perf_counter()
+        start = clock()
         function()
-        runs.append(time.perf_counter() - start)
+        runs.append(clock() - start)
     return {"median_s": statistics.median(runs), "runs_s": runs}
+
+
+def print_results(results: Mapping[str, object], decimals: int = 2) -> None:
+    """One line per result: a timing of :func:`median_time` in ms, anything else (a skip) as it is."""
+    for name, value in results.items():
+        if isinstance(value, dict):
+            print(f"{name:60s} {value['median_s'] * 1e3:9.{decimals}f} ms")
+        else:
+            print(f"{name:60s} {value}")
 
 
 def median_command(command: Sequence[str], repeat: int = 3, before: Callable[[], None] | None = None) -> dict:
