@@ -34,7 +34,7 @@ import numpy as np
 import sympy as sp
 
 from ._validation import real_array
-from .lagrange import _prepare, check_coordinates, check_expression, check_time
+from .lagrange import _check_core, _prepare, check_expression
 
 __all__ = [
     "noether_charge",
@@ -61,6 +61,13 @@ def _check_generator(generator, n) -> list[sp.Expr]:
             f"generator must have one entry per coordinate ({n}), got {len(generator)}: {generator!r}"
         )
     return [check_expression(f"generator[{i}]", g) for i, g in enumerate(generator)]
+
+
+def _check_symmetry(lagrangian, coordinates, time, generator, boundary_term) -> tuple:
+    """The checked arguments of a symmetry: L, the coordinates, the time, delta q and F."""
+    lagrangian, coords, time = _check_core(lagrangian, coordinates, time)
+    gen = _check_generator(generator, len(coords))
+    return lagrangian, coords, time, gen, check_expression("boundary_term", boundary_term)
 
 
 def noether_charge(lagrangian, coordinates, time, generator, boundary_term=0) -> sp.Expr:
@@ -94,11 +101,9 @@ def noether_charge(lagrangian, coordinates, time, generator, boundary_term=0) ->
     >>> noether_charge(L, [x, y], t, [-y, x])
     x(t)*Derivative(y(t), t) - y(t)*Derivative(x(t), t)
     """
-    time = check_time("time", time)
-    lagrangian = check_expression("lagrangian", lagrangian)
-    coords = check_coordinates("coordinates", coordinates, time)
-    gen = _check_generator(generator, len(coords))
-    boundary_term = check_expression("boundary_term", boundary_term)
+    lagrangian, coords, time, gen, boundary_term = _check_symmetry(
+        lagrangian, coordinates, time, generator, boundary_term
+    )
     momenta = [lagrangian.diff(q.diff(time)) for q in coords]
     return sp.expand(sum(p * g for p, g in zip(momenta, gen)) - boundary_term)
 
@@ -114,9 +119,7 @@ def energy_function(lagrangian, coordinates, time) -> sp.Expr:
     >>> energy_function(m * x.diff(t)**2 / 2 - k * x**2 / 2, [x], t)
     k*x(t)**2/2 + m*Derivative(x(t), t)**2/2
     """
-    time = check_time("time", time)
-    lagrangian = check_expression("lagrangian", lagrangian)
-    coords = check_coordinates("coordinates", coordinates, time)
+    lagrangian, coords, time = _check_core(lagrangian, coordinates, time)
     return sp.expand(sum(q.diff(time) * lagrangian.diff(q.diff(time)) for q in coords) - lagrangian)
 
 
@@ -139,11 +142,9 @@ def symmetry_defect(lagrangian, coordinates, time, generator, boundary_term=0) -
     >>> symmetry_defect(L, [z], t, [1], boundary_term=-m * g * t)
     0
     """
-    time = check_time("time", time)
-    lagrangian = check_expression("lagrangian", lagrangian)
-    coords = check_coordinates("coordinates", coordinates, time)
-    gen = _check_generator(generator, len(coords))
-    boundary_term = check_expression("boundary_term", boundary_term)
+    lagrangian, coords, time, gen, boundary_term = _check_symmetry(
+        lagrangian, coordinates, time, generator, boundary_term
+    )
     delta_L = sum(
         lagrangian.diff(q) * g + lagrangian.diff(q.diff(time)) * g.diff(time) for q, g in zip(coords, gen)
     )
@@ -179,10 +180,8 @@ def conservation_defect(charge, lagrangian, coordinates, time) -> sp.Expr:
     >>> conservation_defect(x.diff(t), L, [x], t)      # momentum is not conserved in a spring
     -x(t)
     """
-    time = check_time("time", time)
+    lagrangian, coords, time = _check_core(lagrangian, coordinates, time)
     charge = check_expression("charge", charge)
-    lagrangian = check_expression("lagrangian", lagrangian)
-    coords = tuple(check_coordinates("coordinates", coordinates, time))
     accelerations = _prepare(lagrangian, coords, time).accelerations
     rate = charge.diff(time).subs({q.diff(time, 2): a for q, a in zip(coords, accelerations)})
     return sp.simplify(rate)
