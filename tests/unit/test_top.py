@@ -135,17 +135,25 @@ def test_euler_lagrange_solved_for_accelerations_gives_eulers_equations_symmetri
     assert [sp.simplify(a - b) for a, b in zip(wdot, euler)] == [0, 0, 0]
 
 
+def mechanics_body(I1, I2, I3):
+    """A sympy.physics.mechanics RigidBody with moments I1, I2, I3 about a fixed point, its
+    frame B oriented in N by the Z-X-Z angles (q1, q2, q3): (body, N, B, angles)."""
+    from sympy.physics import mechanics as me
+
+    angles = me.dynamicsymbols("q1 q2 q3")
+    N, B = me.ReferenceFrame("N"), me.ReferenceFrame("B")
+    B.orient_body_fixed(N, angles, "ZXZ")
+    fixed = me.Point("fixed")
+    fixed.set_vel(N, 0)
+    return me.RigidBody("body", fixed, B, 1, (me.inertia(B, I1, I2, I3), fixed)), N, B, angles
+
+
 def test_lagrangian_matches_sympy_physics_mechanics():
     """The kinetic energy of a RigidBody oriented with orient_body_fixed(..., 'ZXZ')."""
     from sympy.physics import mechanics as me
 
     I1, I2, I3 = sp.symbols("I1 I2 I3", positive=True)
-    q1, q2, q3 = me.dynamicsymbols("q1 q2 q3")
-    N, B = me.ReferenceFrame("N"), me.ReferenceFrame("B")
-    B.orient_body_fixed(N, (q1, q2, q3), "ZXZ")
-    O = me.Point("O")
-    O.set_vel(N, 0)
-    body = me.RigidBody("body", O, B, 1, (me.inertia(B, I1, I2, I3), O))
+    body, N, _, (q1, q2, q3) = mechanics_body(I1, I2, I3)
     T_mech = body.kinetic_energy(N)
     T_ours = (
         euler_angle_lagrangian(I1, I2, I3)
@@ -371,12 +379,7 @@ def test_heavy_top_rhs_matches_sympy_physics_mechanics_lagranges_method():
     from sympy.physics import mechanics as me
 
     I1v, I3v, mglv = 1.3, 0.7, 2.1
-    q1, q2, q3 = me.dynamicsymbols("q1 q2 q3")
-    N, B = me.ReferenceFrame("N"), me.ReferenceFrame("B")
-    B.orient_body_fixed(N, (q1, q2, q3), "ZXZ")
-    tip = me.Point("tip")
-    tip.set_vel(N, 0)
-    top = me.RigidBody("top", tip, B, 1, (me.inertia(B, I1v, I1v, I3v), tip))
+    top, N, B, (q1, q2, q3) = mechanics_body(I1v, I1v, I3v)  # fixed at the tip
     top.potential_energy = mglv * B.z.dot(N.z)  # m g l cos(theta): the centre of mass at height l cos(theta)
     lagrangian = me.Lagrangian(N, top)
     method = me.LagrangesMethod(lagrangian, [q1, q2, q3])
