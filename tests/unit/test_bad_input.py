@@ -139,6 +139,18 @@ _TOP_KINDS = dict(
 _SYMBOLIC_CORE = {"lagrangian": "expression", "coordinates": "coordinates", "time": "symbol"}
 _CORE_EXTRA = {"coordinates": BAD_COORDS}
 
+#: Noether: a free particle in the plane and its rotations; the kinds of a symmetry's
+#: and of a charge's arguments.
+_ROTATION = dict(
+    lagrangian=(x.diff(t) ** 2 + y.diff(t) ** 2) / 2,
+    coordinates=[x, y],
+    time=t,
+    generator=ROTATION,
+    boundary_term=0,
+)
+_SYMMETRY_KINDS = dict(_SYMBOLIC_CORE, generator="expressions", boundary_term="expression")
+_CHARGE_KINDS = dict(_SYMBOLIC_CORE, charge="expression")
+
 _ACTION = dict(lagrangian=SPRING, coordinates=[x], time=t, grid=GRID, parameters=PARAMS, rule="midpoint")
 _ACTION_KINDS = dict(_SYMBOLIC_CORE, grid="increasing_times", parameters="parameters", rule="choice")
 _PATH_KINDS = dict(_ACTION_KINDS, path="real_array")  # the three functions of one path
@@ -592,14 +604,8 @@ SPECS: dict[str, Spec] = {
     # ------------------------------------------------------------------ thandle.noether
     "thandle.noether.noether_charge": Spec(
         noether.noether_charge,
-        dict(
-            lagrangian=(x.diff(t) ** 2 + y.diff(t) ** 2) / 2,
-            coordinates=[x, y],
-            time=t,
-            generator=ROTATION,
-            boundary_term=0,
-        ),
-        dict(_SYMBOLIC_CORE, generator="expressions", boundary_term="expression"),
+        _ROTATION,
+        _SYMMETRY_KINDS,
         dict(_CORE_EXTRA, generator=[[x], [x, y, x]]),
     ),
     "thandle.noether.energy_function": Spec(
@@ -608,31 +614,25 @@ SPECS: dict[str, Spec] = {
     "thandle.noether.symmetry_defect": Spec(
         noether.symmetry_defect,
         dict(lagrangian=x.diff(t) ** 2 / 2 - x, coordinates=[x], time=t, generator=[1], boundary_term=-t),
-        dict(_SYMBOLIC_CORE, generator="expressions", boundary_term="expression"),
+        _SYMMETRY_KINDS,
         dict(_CORE_EXTRA, generator=[[1, 1]]),
     ),
     "thandle.noether.is_symmetry": Spec(
         noether.is_symmetry,
-        dict(
-            lagrangian=(x.diff(t) ** 2 + y.diff(t) ** 2) / 2,
-            coordinates=[x, y],
-            time=t,
-            generator=ROTATION,
-            boundary_term=0,
-        ),
-        dict(_SYMBOLIC_CORE, generator="expressions", boundary_term="expression"),
+        _ROTATION,
+        _SYMMETRY_KINDS,
         dict(_CORE_EXTRA, generator=[[x]]),
     ),
     "thandle.noether.conservation_defect": Spec(
         noether.conservation_defect,
         dict(charge=x.diff(t), lagrangian=SPRING, coordinates=[x], time=t),
-        dict(_SYMBOLIC_CORE, charge="expression"),
+        _CHARGE_KINDS,
         _CORE_EXTRA,
     ),
     "thandle.noether.is_conserved": Spec(
         noether.is_conserved,
         dict(charge=x.diff(t), lagrangian=SPRING, coordinates=[x], time=t),
-        dict(_SYMBOLIC_CORE, charge="expression"),
+        _CHARGE_KINDS,
         _CORE_EXTRA,
     ),
     "thandle.noether.relative_drift": Spec(
