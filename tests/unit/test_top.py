@@ -135,17 +135,25 @@ def test_euler_lagrange_solved_for_accelerations_gives_eulers_equations_symmetri
     assert [sp.simplify(a - b) for a, b in zip(wdot, euler)] == [0, 0, 0]
 
 
+def mechanics_body(I1, I2, I3):
+    """A sympy.physics.mechanics RigidBody with moments I1, I2, I3 about a fixed point, its
+    frame B oriented in N by the Z-X-Z angles (q1, q2, q3): (body, N, B, angles)."""
+    from sympy.physics import mechanics as me
+
+    angles = me.dynamicsymbols("q1 q2 q3")
+    N, B = me.ReferenceFrame("N"), me.ReferenceFrame("B")
+    B.orient_body_fixed(N, angles, "ZXZ")
+    fixed = me.Point("fixed")
+    fixed.set_vel(N, 0)
+    return me.RigidBody("body", fixed, B, 1, (me.inertia(B, I1, I2, I3), fixed)), N, B, angles
+
+
 def test_lagrangian_matches_sympy_physics_mechanics():
     """The kinetic energy of a RigidBody oriented with orient_body_fixed(..., 'ZXZ')."""
     from sympy.physics import mechanics as me
 
     I1, I2, I3 = sp.symbols("I1 I2 I3", positive=True)
-    q1, q2, q3 = me.dynamicsymbols("q1 q2 q3")
-    N, B = me.ReferenceFrame("N"), me.ReferenceFrame("B")
-    B.orient_body_fixed(N, (q1, q2, q3), "ZXZ")
-    O = me.Point("O")
-    O.set_vel(N, 0)
-    body = me.RigidBody("body", O, B, 1, (me.inertia(B, I1, I2, I3), O))
+    body, N, _, (q1, q2, q3) = mechanics_body(I1, I2, I3)
     T_mech = body.kinetic_energy(N)
     T_ours = (
         euler_angle_lagrangian(I1, I2, I3)
@@ -342,7 +350,9 @@ def test_noether_space_components_of_J_conserved_along_exact_motion():
         assert np.max(np.abs(charge - J0[n])) < 1e-9 * np.linalg.norm(J0)
 
 
-# ------------------------------------------------------------------------- bad input
+# ------------------------------------------------------------------------- semantic errors
+# Bad values of each argument are the battery's (tests/unit/test_bad_input.py); here the
+# physics: a start at a pole, a motion through it (gimbal lock), an impossible body.
 
 
 @pytest.mark.parametrize("theta0", [0.0, math.pi, -0.1, 4.0])
@@ -357,20 +367,10 @@ def test_motion_through_the_pole_is_refused_with_gimbal_lock_message():
         solve_heavy_top(1.0, 0.5, 1.0, 0.3, 0.0, 0.0, 0.0, [0.0, 1.0])
 
 
-def test_times_must_start_at_zero_and_increase():
-    with pytest.raises(ValueError, match="t must start"):
-        solve_heavy_top(**TOP, t=[0.5, 1.0])
-    with pytest.raises(ValueError, match="strictly increasing"):
-        solve_heavy_top(**TOP, t=[0.0, 1.0, 1.0])
-
-
-def test_moments_must_be_positive_and_physical():
-    with pytest.raises(ValueError, match="I1"):
-        nutation_bounds(0.0, 0.5, 1.0, 0.5, 0.0, 5.0)
+def test_a_symmetric_top_must_satisfy_the_triangle_inequality():
+    # I3 <= I1 + I2 = 2 I1 for a real body
     with pytest.raises(ValueError, match="I3"):
         nutation_bounds(1.0, 2.5, 1.0, 0.5, 0.0, 5.0)
-    with pytest.raises(ValueError, match="I2"):
-        euler_angle_lagrangian(1, -sp.Symbol("a", positive=True), 1)
     assert POLE_MARGIN < 1e-3
 
 
@@ -379,12 +379,7 @@ def test_heavy_top_rhs_matches_sympy_physics_mechanics_lagranges_method():
     from sympy.physics import mechanics as me
 
     I1v, I3v, mglv = 1.3, 0.7, 2.1
-    q1, q2, q3 = me.dynamicsymbols("q1 q2 q3")
-    N, B = me.ReferenceFrame("N"), me.ReferenceFrame("B")
-    B.orient_body_fixed(N, (q1, q2, q3), "ZXZ")
-    tip = me.Point("tip")
-    tip.set_vel(N, 0)
-    top = me.RigidBody("top", tip, B, 1, (me.inertia(B, I1v, I1v, I3v), tip))
+    top, N, B, (q1, q2, q3) = mechanics_body(I1v, I1v, I3v)  # fixed at the tip
     top.potential_energy = mglv * B.z.dot(N.z)  # m g l cos(theta): the centre of mass at height l cos(theta)
     lagrangian = me.Lagrangian(N, top)
     method = me.LagrangesMethod(lagrangian, [q1, q2, q3])
