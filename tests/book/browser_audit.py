@@ -2,11 +2,15 @@
 
 from __future__ import annotations
 
+import os
 from dataclasses import dataclass, field
 from pathlib import Path
 from urllib.parse import urlsplit
 
 SCREENSHOTS = Path(__file__).resolve().parents[2] / "_build" / "screenshots"
+#: Full-page screenshots are for a person looking at the pages (no test reads them) and
+#: cost 1-4 s a page, so they are taken only when THANDLE_SCREENSHOTS=1.
+TAKE_SCREENSHOTS = os.environ.get("THANDLE_SCREENSHOTS") == "1"
 
 # Run in the page after load: MathJax finished, then a list of problems.
 _AUDIT_JS = """
@@ -42,7 +46,8 @@ class Audit:
 
 def audit_page(browser, url: str, screenshot: str | None = None, settle_ms: int = 300) -> Audit:
     """Load ``url``; report untypeset math, broken or unlabelled images, console errors and
-    any request that leaves the machine. Saves a full-page screenshot when asked."""
+    any request that leaves the machine. Saves a full-page screenshot when asked and
+    ``THANDLE_SCREENSHOTS=1``."""
     audit = Audit(url)
     page = browser.new_page()
     page.on(
@@ -58,7 +63,7 @@ def audit_page(browser, url: str, screenshot: str | None = None, settle_ms: int 
         audit.problems.extend(result["problems"])
         audit.math_count = result["mathCount"]
         audit.image_count = result["imageCount"]
-        if screenshot:
+        if screenshot and TAKE_SCREENSHOTS:
             SCREENSHOTS.mkdir(parents=True, exist_ok=True)
             page.screenshot(path=str(SCREENSHOTS / f"{screenshot}.png"), full_page=True)
     finally:

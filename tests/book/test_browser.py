@@ -1,6 +1,6 @@
 """The built book in a real browser (Debian's chromium): math typeset by the local
 MathJax, every image loaded and described, no console errors, no request that leaves
-the machine. A screenshot of each page goes to _build/screenshots/."""
+the machine. With THANDLE_SCREENSHOTS=1 a screenshot of each page goes to _build/screenshots/."""
 
 from __future__ import annotations
 
