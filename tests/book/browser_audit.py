@@ -76,3 +76,10 @@ def audit_page(browser, url: str, screenshot: str | None = None, settle_ms: int 
         ):
             audit.problems.append(f"request leaves the machine: {request}")
     return audit
+
+
+def assert_page_renders_offline(browser, base_url: str, page: str) -> Audit:
+    """Audit ``<base_url>/<page>.html`` (screenshot named after the page) and fail on any problem."""
+    audit = audit_page(browser, f"{base_url}/{page}.html", screenshot=page.replace("/", "_"))
+    assert not audit.problems, "\n".join(audit.problems)
+    return audit

@@ -5,7 +5,7 @@ the machine. With THANDLE_SCREENSHOTS=1 a screenshot of each page goes to _build
 from __future__ import annotations
 
 import pytest
-from browser_audit import audit_page
+from browser_audit import assert_page_renders_offline, audit_page
 from pages import toc_files
 
 pytestmark = pytest.mark.browser
@@ -15,8 +15,7 @@ PAGES = toc_files()
 
 @pytest.mark.parametrize("page", PAGES)
 def test_page_renders_offline(browser, serve_html, page):
-    audit = audit_page(browser, f"{serve_html}/{page}.html", screenshot=page.replace("/", "_"))
-    assert not audit.problems, "\n".join(audit.problems)
+    assert_page_renders_offline(browser, serve_html, page)
 
 
 def test_math_is_typeset_on_the_intro(browser, serve_html):

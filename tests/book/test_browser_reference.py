@@ -13,7 +13,7 @@ import pytest
 ROOT = Path(__file__).resolve().parents[2]
 sys.path[:0] = [str(ROOT / "tests"), str(ROOT / "tests" / "book")]
 
-from browser_audit import audit_page  # noqa: E402
+from browser_audit import assert_page_renders_offline, audit_page  # noqa: E402
 
 pytestmark = pytest.mark.browser
 
@@ -28,8 +28,7 @@ PAGES = ["api/index", "chapters/appendix-instructors-guide"] + [
 
 @pytest.mark.parametrize("page", PAGES)
 def test_reference_page_renders_offline(browser, serve_html, page):
-    audit = audit_page(browser, f"{serve_html}/{page}.html", screenshot=page.replace("/", "_"))
-    assert not audit.problems, "\n".join(audit.problems)
+    assert_page_renders_offline(browser, serve_html, page)
 
 
 def test_math_is_typeset_in_the_reference(browser, serve_html):
