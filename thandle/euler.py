@@ -57,6 +57,7 @@ __all__ = [
     "kinetic_energy",
     "angular_momentum_norm",
     "torque_free_exact",
+    "jacobi_parameters",
     "polhode_period",
     "solve_numeric",
     "solve_splitting",
@@ -281,18 +282,20 @@ def _omega_stack(value: Any) -> np.ndarray:
 # exact torque-free solution (Landau & Lifshitz, Mechanics, section 37)
 
 
-class _Motion(NamedTuple):
+class JacobiParameters(NamedTuple):
     """Parameters of omega(t) = (s_p a_p cn u, s_q a_q sn u, s_r a_r dn u), u = u0 + lam t.
 
-    ``p, q, r`` are body-axis indices: ``q`` has the middle moment and ``r`` is the
-    axis the polhode encircles (the dn component, which never changes sign).
+    ``p, q, r`` are body-axis indices (0, 1, 2 for x1, x2, x3): ``q`` has the middle
+    moment and ``r`` is the axis the polhode encircles (the dn component, which never
+    changes sign). ``constant`` is true for a steady spin (then only ``amplitude``,
+    omega0 itself, matters). Returned by :func:`jacobi_parameters`.
     """
 
     constant: bool
     p: int
     q: int
     r: int
-    amplitude: np.ndarray  # a_p, a_q, a_r (rad/s), with signs s_p, s_q, s_r
+    amplitude: np.ndarray  # a_k (rad/s) with its sign, indexed by the body axis k
     lam: float  # rad/s, > 0
     u0: float
     m: float
@@ -304,7 +307,7 @@ def _parity(p: int, q: int, r: int) -> int:
     return 1 if (p, q, r) in ((0, 1, 2), (1, 2, 0), (2, 0, 1)) else -1
 
 
-def _motion(moments: np.ndarray, w: np.ndarray) -> _Motion:
+def _motion(moments: np.ndarray, w: np.ndarray) -> JacobiParameters:
     """Elliptic parameters of the torque-free motion from omega0 (checked arguments).
 
     Euler's equations are homogeneous: omega0 = s v gives omega(t) = s v(s t). The
@@ -313,7 +316,7 @@ def _motion(moments: np.ndarray, w: np.ndarray) -> _Motion:
     """
     scale = float(np.max(np.abs(w)))
     if scale == 0.0:
-        return _Motion(True, 0, 1, 2, w.copy(), 0.0, 0.0, 0.0, 1.0, math.inf)
+        return JacobiParameters(True, 0, 1, 2, w.copy(), 0.0, 0.0, 0.0, 1.0, math.inf)
     original, w = w, w / scale
     a, b, c = (int(k) for k in np.argsort(moments, kind="stable"))
     Ia, Ib, Ic = moments[a], moments[b], moments[c]
@@ -340,7 +343,7 @@ def _motion(moments: np.ndarray, w: np.ndarray) -> _Motion:
     if lam == 0 or n_r == 0 or is_steady_spin(moments, w):
         # no motion (or a wobble below 1e-154 |omega0|, whose squares underflow);
         # lam is then the frequency of small wobbles about a stable axis
-        return _Motion(True, p, q, r, original.copy(), lam * scale, 0.0, m, m1, K)
+        return JacobiParameters(True, p, q, r, original.copy(), lam * scale, 0.0, m, m1, K)
     amp_p = math.sqrt(n_r / (Ip * (Ir - Ip)))
     amp_q = math.sqrt(n_r / (Iq * (Ir - Iq)))
     amp_r = math.sqrt(d_p / (Ir * (Ir - Ip)))
@@ -353,7 +356,7 @@ def _motion(moments: np.ndarray, w: np.ndarray) -> _Motion:
     u0 = _phase(w[q] / (s_q * amp_q), w[p] / (s_p * amp_p), m, m1, K)
     amplitude = np.array([0.0, 0.0, 0.0])
     amplitude[p], amplitude[q], amplitude[r] = s_p * amp_p, s_q * amp_q, s_r * amp_r
-    return _Motion(False, p, q, r, scale * amplitude, scale * lam, u0, m, m1, K)
+    return JacobiParameters(False, p, q, r, scale * amplitude, scale * lam, u0, m, m1, K)
 
 
 def _phase(sn0: float, cn0: float, m: float, m1: float, K: float) -> float:
@@ -469,6 +472,47 @@ def torque_free_exact(I, omega0, t) -> np.ndarray:
     return _torque_free_exact(moments, w0, times)
 
 
+def jacobi_parameters(I, omega0) -> JacobiParameters:
+    """The elliptic parameters of the exact torque-free motion that starts at ``omega0``.
+
+    The numbers behind :func:`torque_free_exact`, for a reader who wants to build on
+    the closed form (for example the attitude of chapter 11): which axis is which,
+    the signed amplitudes ``a_k``, the rate ``lam`` and phase ``u0`` of
+    ``u = u0 + lam t``, the parameter ``m`` (and ``m1 = 1 - m``) and the quarter
+    period ``K(m)`` in ``u``.
+
+    Parameters
+    ----------
+    I : array_like, shape (3,)
+        Principal moments (kg m^2), any order.
+    omega0 : array_like, shape (3,)
+        Body-frame angular velocity at t = 0 (rad/s).
+
+    Returns
+    -------
+    JacobiParameters
+        ``omega_p = a_p cn u``, ``omega_q = a_q sn u``, ``omega_r = a_r dn u``, the
+        amplitudes indexed by body axis.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from scipy.special import ellipj
+    >>> params = jacobi_parameters([1.0, 2.0, 3.0], [0.3, -1.0, 0.2])
+    >>> params.p, params.q, params.r      # middle axis x2; the polhode goes round x3
+    (0, 1, 2)
+    >>> sn, cn, dn, _ = ellipj(params.u0, params.m)
+    >>> axes = [params.p, params.q, params.r]
+    >>> omega = np.empty(3)
+    >>> omega[axes] = params.amplitude[axes] * [cn, sn, dn]
+    >>> bool(np.allclose(omega, [0.3, -1.0, 0.2]))          # u = u0 gives omega0 back
+    True
+    """
+    moments = principal_moments_array("I", I)
+    w0 = _omega("omega0", omega0)
+    return _motion(moments, w0)
+
+
 def _torque_free_exact(moments: np.ndarray, w0: np.ndarray, times: np.ndarray) -> np.ndarray:
     """:func:`torque_free_exact` on checked arguments."""
     # Euler's equations are homogeneous: omega(t; s w) = s omega(s t; w). Solving for the
@@ -482,7 +526,7 @@ def _torque_free_exact(moments: np.ndarray, w0: np.ndarray, times: np.ndarray) -
     return scale * _omega_at(motion, motion.u0 + motion.lam * (scale * times))
 
 
-def _omega_at(motion: _Motion, u: np.ndarray) -> np.ndarray:
+def _omega_at(motion: JacobiParameters, u: np.ndarray) -> np.ndarray:
     """omega (shape (u.size, 3)) of a non-constant ``motion`` at the elliptic arguments ``u`` (1-D)."""
     if motion.m == 0.0:  # symmetric body: uniform precession, exact trigonometry
         sn, cn, dn = np.sin(u), np.cos(u), np.ones_like(u)

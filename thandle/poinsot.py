@@ -50,7 +50,7 @@ import numpy as np
 from scipy.spatial.transform import Rotation
 
 from ._validation import nonzero_vector3, principal_moments_array, real_array
-from .euler import _jacobi, _Motion, _motion, _omega_at, _parity
+from .euler import JacobiParameters, _jacobi, _motion, _omega_at, _parity
 
 __all__ = [
     "herpolhode",
@@ -71,7 +71,7 @@ class _Free(NamedTuple):
 
     moments: np.ndarray
     omega0: np.ndarray
-    motion: _Motion
+    motion: JacobiParameters
     axes: tuple[int, int, int]  # (a, b, r): right-handed, r the axis the polhode encircles
     J: float  # |J|, kg m^2/s
     T: float  # kinetic energy, J

@@ -355,6 +355,9 @@ SPECS: dict[str, Spec] = {
         dict(I=I, omega0=[0.3, -1.0, 0.2], t=T_SPAN),
         dict(I="moments", omega0="vector3", t="times"),
     ),
+    "thandle.euler.jacobi_parameters": Spec(
+        euler.jacobi_parameters, dict(I=I, omega0=[0.3, -1.0, 0.2]), dict(I="moments", omega0="vector3")
+    ),
     "thandle.euler.polhode_period": Spec(
         euler.polhode_period, dict(I=I, omega0=[0.3, -1.0, 0.2]), dict(I="moments", omega0="nonzero_vector3")
     ),
@@ -1450,6 +1453,7 @@ RESULT_RECORDS = {
     "thandle.errata": ["Erratum"],
     "thandle.explorer_model": ["BodyViews", "MotionViews", "ExplorerViews"],
     "thandle.constraints": ["MultiplierSolution"],
+    "thandle.euler": ["JacobiParameters"],
     "thandle.lagrange": ["LagrangeSolution"],
     "thandle.stability": ["AxisStability"],
 }
