@@ -45,8 +45,14 @@ for fork in (False, True, True):
     cells = [] if outcome["notebook"] is None else outcome["notebook"].cells
     results.setdefault(str(fork), []).append({{
         "error": outcome["error"],
-        "outputs": [[(o["output_type"], o.get("text", ""), sorted(o.get("data", {{}})))
-                     for o in cell.get("outputs", [])] for cell in cells],
+        # per cell: the printed text, joined (the kernel may send one print as several
+        # stream messages, as the book's determinism probe also allows), and the MIME
+        # types of each displayed result
+        "outputs": [{{"stdout": "".join(o.get("text", "") for o in cell.get("outputs", [])
+                                      if o["output_type"] == "stream" and o.get("name") == "stdout"),
+                     "shown": [sorted(o.get("data", {{}})) for o in cell.get("outputs", [])
+                               if o["output_type"] in ("display_data", "execute_result")]}}
+                    for cell in cells],
     }})
 server = execute_chapters._FORK_SERVER
 results["server_pid"] = None if server is None else server.process.pid
@@ -78,13 +84,13 @@ def test_a_forked_kernel_shows_what_a_fresh_kernel_shows(tmp_path):
     assert forked[0]["outputs"] == forked[1]["outputs"] == fresh["outputs"]
     first, figure, handle = fresh["outputs"]
     # Neither thandle nor pyplot was imported before the first cell (both hook into the shell).
-    said = first[0][1].splitlines()
+    said = first["stdout"].splitlines()
     assert (
         said[:2] == ["[]", "True chapter-folder"] and said[3] == "module://matplotlib_inline.backend_inline"
     )
     assert str(TOOLS) not in said[2]  # the server's own folder is not on the kernel's path
-    assert ["display_data", "", ["image/png", "text/plain"]] in figure, figure
-    assert handle == [["stream", "2\n", []]]
+    assert figure == {"stdout": "3.141593\n", "shown": [["image/png", "text/plain"]]}, figure
+    assert handle == {"stdout": "2\n", "shown": []}
     assert results["server_pid"] is not None
 
 
