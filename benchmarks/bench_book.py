@@ -27,15 +27,6 @@ import time
 from timing import ROOT, median_command
 
 PYTHON = str(ROOT / ".venv" / "bin" / "python")
-BUILD = [
-    str(ROOT / ".venv" / "bin" / "jupyter-book"),
-    "build",
-    "--warningiserror",
-    "--nitpick",
-    "--keep-going",
-    "--quiet",
-    ".",
-]
 MAKE = ["make", "--no-print-directory"]
 POLHODE = ROOT / "thandle" / "polhode.py"
 

@@ -1,10 +1,10 @@
 """Fill the book's execution cache with every stale chapter, executed in parallel.
 
-`make book` runs this before `jupyter-book build`. It executes each chapter the way
-myst-nb's ``execute_notebooks: cache`` mode would (jupyter-cache 1.0.1's
-``single_nb_execution``: working directory the notebook's folder, the ``timeout`` and
-``allow_errors`` of ``_config.yml``, the notebook's own kernel, notebook metadata
-overrides honoured) and stores the result exactly as myst-nb does
+`make book` runs this before the Sphinx build (``tools/jupyter_book_jobs.py``). It
+executes each chapter the way myst-nb's ``execute_notebooks: cache`` mode would
+(jupyter-cache 1.0.1's ``single_nb_execution``: working directory the notebook's
+folder, the ``timeout`` and ``allow_errors`` of ``_config.yml``, the notebook's own
+kernel, notebook metadata overrides honoured) and stores the result exactly as myst-nb does
 (``cache_notebook_bundle`` of the executed notebook under the notebook's project
 record), so the Sphinx build then finds every notebook cached ("Using cached
 notebook") and executes nothing. The differences: the chapters run on ``--jobs`` cores

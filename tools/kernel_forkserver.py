@@ -113,6 +113,7 @@ def _become_kernel(request: dict, ready: int) -> None:
         os.close(ready)
         devnull = os.open(os.devnull, os.O_RDONLY)
         os.dup2(devnull, 0)
+        os.close(devnull)
         os.dup2(2, 1)  # the protocol pipe is not the kernel's stdout
         os.chdir(request["cwd"])
         os.environ.clear()
