@@ -13,6 +13,12 @@
   merge, so ``sphinx-build -j`` (``tools/jupyter_book_jobs.py``) would read serially or
   fail; for the HTML builder they are declared safe and the merge does nothing (see
   :data:`UNDECLARED_PARALLEL_SAFE`). The pages are byte for byte those of a serial build.
+- myst-parser 3.0's ``eval-rst`` block (every API page is one) parses into a scratch
+  document and moves the top-level nodes over, but the nodes below them still name the
+  scratch document as theirs. Each pickled doctree then carries a second copy of the page:
+  the API doctrees were 42.6 MB instead of 15.2 MB and took 2.7 s instead of 0.1 s to
+  unpickle, which Sphinx does several times per page. :func:`_adopt_stray_nodes` points
+  them back at the page's own document.
 """
 
 from __future__ import annotations
@@ -76,8 +82,18 @@ def _declare_parallel_safe(app) -> None:
             extension.parallel_write_safe = True
 
 
+def _adopt_stray_nodes(app, doctree) -> None:
+    from docutils import nodes
+
+    for node in doctree.findall(nodes.Node):
+        if getattr(node, "_document", None) not in (None, doctree):
+            node._document = doctree
+
+
 def setup(app):
     # After myst-nb's own html-page-context handler, which adds the per-page scripts.
     app.connect("html-page-context", _fix_page, priority=900)
     app.connect("builder-inited", _declare_parallel_safe)
+    # Last of the doctree-read handlers, just before Sphinx pickles the doctree.
+    app.connect("doctree-read", _adopt_stray_nodes, priority=900)
     return {"parallel_read_safe": True, "parallel_write_safe": True}

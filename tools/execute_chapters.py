@@ -44,6 +44,9 @@ HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 
 from chapter_deps import ROOT, book_dependencies, toc_notebooks  # noqa: E402
+from lean_imports import skip_unused_format_grammar  # noqa: E402
+
+skip_unused_format_grammar()  # before anything imports nbformat (workers inherit it)
 
 #: THANDLE_BUILD_DIR moves the logs elsewhere (the plugin's own tests use a temporary one).
 BUILD = Path(os.environ.get("THANDLE_BUILD_DIR", ROOT / "_build"))

@@ -11,12 +11,17 @@ from __future__ import annotations
 
 import functools
 import sys
+from pathlib import Path
 
 
 def main(argv: list[str]) -> int:
     if not argv or not argv[0].isdigit() or int(argv[0]) < 1:
         print("usage: jupyter_book_jobs.py JOBS <jupyter-book arguments>", file=sys.stderr)
         return 2
+    sys.path.insert(0, str(Path(__file__).resolve().parent))
+    from lean_imports import skip_unused_format_grammar
+
+    skip_unused_format_grammar()  # before myst-nb imports nbformat
     import jupyter_book.sphinx as book_sphinx
     from jupyter_book.cli.main import main as command
 

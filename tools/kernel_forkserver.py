@@ -40,6 +40,7 @@ PRELOAD = (
     "scipy.special",
     "scipy.linalg",
     "sympy",
+    "sympy.physics.units",  # imported by sympy's simplify on its first call
     "mpmath",
     "matplotlib",
     "matplotlib.figure",
@@ -49,7 +50,11 @@ PRELOAD = (
     "IPython.display",
     "ipykernel.kernelapp",
     "ipykernel.ipkernel",
+    "ipykernel.debugger",  # imports debugpy, as every kernel does when it starts
     "myst_nb",
+    # myst_nb.glue imports nbformat, whose jsonschema builds a grammar at import
+    # (rfc3987-syntax): 1.2 s of every chapter's first cell.
+    "myst_nb.ext.glue",
 )
 
 #: What ipykernel's ``init_gui_pylab`` sets before any user code runs; matplotlib reads it
@@ -59,6 +64,9 @@ INLINE_BACKEND = "module://matplotlib_inline.backend_inline"
 
 def _serve() -> None:
     os.environ.setdefault("MPLBACKEND", INLINE_BACKEND)
+    # debugpy warns on import that Python's frozen modules may hide breakpoints; the
+    # kernels' environment is their own (see _become_kernel), so this stays here.
+    os.environ["PYDEVD_DISABLE_FILE_VALIDATION"] = "1"
     import importlib
 
     for name in PRELOAD:
