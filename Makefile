@@ -62,21 +62,37 @@ lint: $(STAMP)
 	$(BIN)/ruff check .
 	$(BIN)/ruff format --check .
 
-# Everything: lint, `make check`, then nbval on every chapter (each notebook whole on
-# one worker), checks of the built HTML and the browser tests (tests/book). The PDF is
-# built first when TeX Live is there (then the HTML pages link it); without it the PDF
-# test skips (CI installs TeX Live and sets THANDLE_REQUIRE_PDF=1). Every execution of a
-# chapter (book, nbval) is logged in _build/executions.log; the harness's checks of the
-# exercises and of determinism run as probes in nbval's kernel (tests/book/exercise_probes.py),
-# so a chapter runs twice; the last step prints the counts and fails above two.
-test: lint check
-	@mkdir -p _build && rm -f _build/executions.log
-	$(if $(shell command -v xelatex),$(MAKE) --no-print-directory pdf)
-	$(MAKE) --no-print-directory book
-	$(BIN)/python -m pytest -n $(JOBS) --dist loadfile \
-	    --nbval-lax --nbval-sanitize-with tests/sanitize.cfg \
-	    tests/book chapters; status=$$?; \
-	$(BIN)/python tools/count_executions.py --max 2 && exit $$status
+# Everything: lint, the strict build, then one pytest run of what `make check` runs (the
+# doctests of thandle, tests/unit), nbval on every chapter (each notebook whole on one
+# worker), checks of the built HTML and the browser tests (tests/book): in one run, the
+# package's CPU-bound tests fill the time the book's tests spend waiting. When TeX Live
+# is there, the PDF is built while the tests run (it keeps one core busy, the tests
+# leave it idle while browsers and kernels wait): the HTML pages link it
+# (THANDLE_PDF_COMING=1), and the tests that need it wait for _build/pdf.status; its
+# log is _build/pdf.log. Without TeX Live the PDF tests skip (CI installs it and sets
+# THANDLE_REQUIRE_PDF=1). Every execution of a chapter (book, nbval) is logged in
+# _build/executions.log; the harness's checks of the exercises and of determinism run
+# as probes in nbval's kernel (tests/book/exercise_probes.py), so a chapter runs twice;
+# the last step prints the counts and fails above two.
+HAVE_TEX := $(shell command -v xelatex)
+PDF_COMING := $(if $(HAVE_TEX),1,0)
+
+test: lint
+	@mkdir -p _build && rm -f _build/executions.log _build/pdf.status
+	THANDLE_PDF_COMING=$(PDF_COMING) $(MAKE) --no-print-directory book
+	@if [ "$(PDF_COMING)" = 1 ]; then \
+	    echo "make test: building the PDF beside the tests (log: _build/pdf.log)"; \
+	    ( $(MAKE) --no-print-directory pdf > _build/pdf.log 2>&1; echo $$? > _build/pdf.status ) & \
+	fi; \
+	THANDLE_PDF_COMING=$(PDF_COMING) $(BIN)/python -m pytest -n $(JOBS) --dist loadfile \
+	    --doctest-modules --nbval-lax --nbval-sanitize-with tests/sanitize.cfg \
+	    thandle tests/unit tests/book chapters; status=$$?; \
+	wait; \
+	if [ "$(PDF_COMING)" = 1 ] && [ "$$(cat _build/pdf.status)" != 0 ]; then \
+	    echo "make test: the PDF build failed; the end of _build/pdf.log:"; tail -n 40 _build/pdf.log; status=1; \
+	fi; \
+	$(BIN)/python tools/count_executions.py --max 2 || status=1; \
+	exit $$status
 
 # Jupyter refuses to run as root (containers, CI) unless told it may.
 ALLOW_ROOT := $(if $(filter 0,$(shell id -u)),--allow-root)

@@ -6,13 +6,43 @@ import functools
 import http.server
 import sys
 import threading
+import time
 from pathlib import Path
 
 import pytest
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))  # common.py, for tests/unit and tests/book
 
-from common import CHROMIUM, HTML, REQUIRE_BROWSER  # noqa: E402
+from common import CHROMIUM, HTML, PDF_COMING, PDF_LOG, PDF_STATUS, REQUIRE_BROWSER  # noqa: E402
+
+#: Test files that need the PDF `make test` builds beside them; they are collected last,
+#: so that the PDF is usually there by the time a worker reaches them.
+NEED_THE_PDF = ("tests/book/test_pdf.py", "tests/book/test_built_html.py")
+PDF_WAIT_S = 900
+
+
+def pytest_collection_modifyitems(config, items):
+    # a stable sort: the other files keep their order
+    items.sort(key=lambda item: item.nodeid.split("::")[0] in NEED_THE_PDF)
+
+
+@pytest.fixture(scope="session")
+def finished_pdf() -> None:
+    """Wait for the PDF that `make test` is building beside the tests (THANDLE_PDF_COMING=1).
+
+    Fails if that build failed or took longer than :data:`PDF_WAIT_S`. Without the flag
+    the PDF is whatever `make pdf` left, and this returns at once.
+    """
+    if not PDF_COMING:
+        return
+    deadline = time.monotonic() + PDF_WAIT_S
+    while not PDF_STATUS.is_file():
+        if time.monotonic() > deadline:
+            pytest.fail(f"the PDF build beside the tests did not end within {PDF_WAIT_S} s (see {PDF_LOG})")
+        time.sleep(1.0)
+    status = PDF_STATUS.read_text().strip()
+    if status != "0":
+        pytest.fail(f"the PDF build beside the tests failed (exit status {status}); see {PDF_LOG}")
 
 
 @pytest.fixture(scope="session")

@@ -16,7 +16,9 @@
   entry for the whole book as a PDF, ``thandle-book.pdf`` at the top of the built site,
   when ``make pdf`` has built it (``_build/latex/thandle-book.pdf``; make pdf also copies
   it into the site). Whether it exists goes into ``html_context``, so the HTML pages are
-  all rewritten when it appears or goes (``make test`` builds the PDF before the HTML).
+  all rewritten when it appears or goes. ``make test`` builds the PDF while the tests
+  run, after the HTML, and says so with ``THANDLE_PDF_COMING=1``: the pages then link
+  the PDF that is on its way (the tests that need it wait for it).
 """
 
 from __future__ import annotations
@@ -24,6 +26,7 @@ from __future__ import annotations
 import base64
 import hashlib
 import html as html_lib
+import os
 import re
 from pathlib import Path
 
@@ -109,7 +112,9 @@ def _classic_math(app, config) -> None:
 
 
 def _note_pdf(app, config) -> None:
-    built = (Path(app.outdir).parent / "latex" / PDF_NAME).is_file()
+    built = (Path(app.outdir).parent / "latex" / PDF_NAME).is_file() or os.environ.get(
+        "THANDLE_PDF_COMING"
+    ) == "1"
     # A new dict (not an update in place), so that Sphinx sees the html config change.
     config.html_context = {**config.html_context, "thandle_book_pdf": built}
 

@@ -44,10 +44,13 @@ class Audit:
     requests: list[str] = field(default_factory=list)
 
 
-def audit_page(browser, url: str, screenshot: str | None = None, settle_ms: int = 300) -> Audit:
-    """Load ``url``; report untypeset math, broken or unlabelled images, console errors and
-    any request that leaves the machine. Saves a full-page screenshot when asked and
-    ``THANDLE_SCREENSHOTS=1``."""
+#: Pages loading at once in :func:`audit_pages`. Most of an audit is waiting (for the
+#: network to stay idle for 500 ms, then ``settle_ms``), which pages can do together.
+CONCURRENT_PAGES = 12
+
+
+def _open(browser, url: str) -> tuple:
+    """A new page that records its problems and requests, navigating to ``url``."""
     audit = Audit(url)
     page = browser.new_page()
     page.on(
@@ -55,19 +58,24 @@ def audit_page(browser, url: str, screenshot: str | None = None, settle_ms: int 
     )
     page.on("pageerror", lambda error: audit.problems.append(f"page error: {error}"))
     page.on("request", lambda request: audit.requests.append(request.url))
-    try:
-        page.goto(url, wait_until="load")
-        page.wait_for_load_state("networkidle")
-        page.wait_for_timeout(settle_ms)
-        result = page.evaluate(_AUDIT_JS)
-        audit.problems.extend(result["problems"])
-        audit.math_count = result["mathCount"]
-        audit.image_count = result["imageCount"]
-        if screenshot and TAKE_SCREENSHOTS:
-            SCREENSHOTS.mkdir(parents=True, exist_ok=True)
-            page.screenshot(path=str(SCREENSHOTS / f"{screenshot}.png"), full_page=True)
-    finally:
-        page.close()
+    page.goto(url, wait_until="commit")
+    return page, audit
+
+
+def _wait_until_idle(page) -> None:
+    page.wait_for_load_state("load")
+    page.wait_for_load_state("networkidle")
+
+
+def _inspect(page, audit: Audit, screenshot: str | None) -> None:
+    """Run the in-page checks (after the page has settled) and judge every request."""
+    result = page.evaluate(_AUDIT_JS)
+    audit.problems.extend(result["problems"])
+    audit.math_count = result["mathCount"]
+    audit.image_count = result["imageCount"]
+    if screenshot and TAKE_SCREENSHOTS:
+        SCREENSHOTS.mkdir(parents=True, exist_ok=True)
+        page.screenshot(path=str(SCREENSHOTS / f"{screenshot}.png"), full_page=True)
     for request in audit.requests:
         host = urlsplit(request).hostname
         if urlsplit(request).scheme not in ("data", "blob", "about", "file") and host not in (
@@ -75,11 +83,48 @@ def audit_page(browser, url: str, screenshot: str | None = None, settle_ms: int 
             "localhost",
         ):
             audit.problems.append(f"request leaves the machine: {request}")
+
+
+def audit_page(browser, url: str, screenshot: str | None = None, settle_ms: int = 300) -> Audit:
+    """Load ``url``; report untypeset math, broken or unlabelled images, console errors and
+    any request that leaves the machine. Saves a full-page screenshot when asked and
+    ``THANDLE_SCREENSHOTS=1``."""
+    page, audit = _open(browser, url)
+    try:
+        _wait_until_idle(page)
+        page.wait_for_timeout(settle_ms)
+        _inspect(page, audit, screenshot)
+    finally:
+        page.close()
     return audit
 
 
-def assert_page_renders_offline(browser, base_url: str, page: str) -> Audit:
-    """Audit ``<base_url>/<page>.html`` (screenshot named after the page) and fail on any problem."""
-    audit = audit_page(browser, f"{base_url}/{page}.html", screenshot=page.replace("/", "_"))
+def audit_pages(browser, urls: dict[str, str], settle_ms: int = 300) -> dict[str, Audit]:
+    """:func:`audit_page` for each ``name: url``, :data:`CONCURRENT_PAGES` loading at once.
+
+    Each page of a batch is inspected once every page of the batch has been idle for
+    ``settle_ms``; the screenshot (``THANDLE_SCREENSHOTS=1``) is named after the page.
+    """
+    audits = {}
+    names = list(urls)
+    for first in range(0, len(names), CONCURRENT_PAGES):
+        batch = names[first : first + CONCURRENT_PAGES]
+        opened = {}
+        try:
+            for name in batch:
+                opened[name] = _open(browser, urls[name])
+            for page, _ in opened.values():
+                _wait_until_idle(page)
+            next(iter(opened.values()))[0].wait_for_timeout(settle_ms)
+            for name, (page, audit) in opened.items():
+                _inspect(page, audit, name.replace("/", "_"))
+                audits[name] = audit
+        finally:
+            for page, _ in opened.values():
+                page.close()
+    return audits
+
+
+def assert_renders_offline(audit: Audit) -> None:
+    """Fail with every problem the audit found."""
     assert not audit.problems, "\n".join(audit.problems)
-    return audit

@@ -5,7 +5,7 @@ the machine. With THANDLE_SCREENSHOTS=1 a screenshot of each page goes to _build
 from __future__ import annotations
 
 import pytest
-from browser_audit import assert_page_renders_offline, audit_page
+from browser_audit import assert_renders_offline, audit_page, audit_pages
 from pages import toc_files
 
 pytestmark = pytest.mark.browser
@@ -13,9 +13,15 @@ pytestmark = pytest.mark.browser
 PAGES = toc_files()
 
 
+@pytest.fixture(scope="module")
+def audits(browser, serve_html):
+    """Every page of the table of contents, audited a few at a time."""
+    return audit_pages(browser, {page: f"{serve_html}/{page}.html" for page in PAGES})
+
+
 @pytest.mark.parametrize("page", PAGES)
-def test_page_renders_offline(browser, serve_html, page):
-    assert_page_renders_offline(browser, serve_html, page)
+def test_page_renders_offline(audits, page):
+    assert_renders_offline(audits[page])
 
 
 def test_math_is_typeset_on_the_intro(browser, serve_html):
@@ -41,3 +47,23 @@ def test_audit_catches_a_bad_page(browser, tmp_path):
     assert "image did not load" in problems
     assert "console error: boom" in problems
     assert "request leaves the machine: https://example.invalid/remote.png" in problems
+
+
+def test_audits_of_pages_loading_together_stay_apart(browser, tmp_path):
+    """Audited side by side, each page keeps its own problems: the bad one fails, the good one passes."""
+    (tmp_path / "bad.html").write_text(BAD_PAGE)
+    (tmp_path / "good.html").write_text(GOOD_PAGE)
+    urls = {name: (tmp_path / f"{name}.html").as_uri() for name in ("bad", "good", "bad-again")}
+    urls["bad-again"] = urls["bad"]
+    audits = audit_pages(browser, urls, settle_ms=0)
+    assert audits["good"].problems == []
+    for name in ("bad", "bad-again"):
+        problems = "\n".join(audits[name].problems)
+        assert "console error: boom" in problems and "image did not load" in problems
+        with pytest.raises(AssertionError, match="not typeset"):
+            assert_renders_offline(audits[name])
+
+
+GOOD_PAGE = """<!doctype html><html><head><title>good</title></head><body>
+<p>Nothing to typeset and nothing to fetch.</p>
+</body></html>"""

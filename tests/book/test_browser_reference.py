@@ -13,7 +13,7 @@ import pytest
 ROOT = Path(__file__).resolve().parents[2]
 sys.path[:0] = [str(ROOT / "tests"), str(ROOT / "tests" / "book")]
 
-from browser_audit import assert_page_renders_offline, audit_page  # noqa: E402
+from browser_audit import assert_renders_offline, audit_page, audit_pages  # noqa: E402
 
 pytestmark = pytest.mark.browser
 
@@ -26,9 +26,15 @@ PAGES = ["api/index", "chapters/appendix-instructors-guide"] + [
 ]
 
 
+@pytest.fixture(scope="module")
+def audits(browser, serve_html):
+    """Every reference page, audited a few at a time."""
+    return audit_pages(browser, {page: f"{serve_html}/{page}.html" for page in PAGES})
+
+
 @pytest.mark.parametrize("page", PAGES)
-def test_reference_page_renders_offline(browser, serve_html, page):
-    assert_page_renders_offline(browser, serve_html, page)
+def test_reference_page_renders_offline(audits, page):
+    assert_renders_offline(audits[page])
 
 
 def test_math_is_typeset_in_the_reference(browser, serve_html):

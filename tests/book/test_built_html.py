@@ -29,7 +29,7 @@ def test_no_page_loads_anything_from_outside(built_html):
     assert not offenders, f"pages that load from outside the machine: {offenders}"
 
 
-def test_internal_links_and_anchors_resolve(built_html):
+def test_internal_links_and_anchors_resolve(built_html, finished_pdf):
     parsed = {page: parse(page) for page in html_pages(built_html)}
     broken = []
     for page, parser in parsed.items():

@@ -42,3 +42,36 @@ def test_other_builders_are_left_as_the_extensions_say():
 def test_jobs_must_come_first_and_be_positive(argv, capsys):
     assert jupyter_book_jobs.main(argv) == 2
     assert "usage: jupyter_book_jobs.py JOBS" in capsys.readouterr().err
+
+
+def _parsed(text: str):
+    from docutils.frontend import get_default_settings
+    from docutils.parsers.rst import Parser
+    from docutils.utils import new_document
+
+    document = new_document("<test>", get_default_settings(Parser))
+    Parser().parse(text, document)
+    return document
+
+
+def _strays(doctree):
+    from docutils import nodes
+
+    return [n for n in doctree.findall(nodes.Node) if getattr(n, "_document", None) not in (None, doctree)]
+
+
+def test_nodes_parsed_in_a_scratch_document_are_adopted_by_the_page():
+    """myst-parser's eval-rst parses into a scratch document and moves its top nodes over;
+    the nodes below still name the scratch document, so the pickled page carries a copy of
+    it. After the fix every node names the page's own document, and the pickle shrinks."""
+    import pickle
+
+    page = _parsed("A page.")
+    scratch = _parsed("* a *list* with **marks**\n* and ``code`` in it\n\nA paragraph with *emphasis*.\n")
+    page.extend(scratch.children)  # what myst-parser's render_restructuredtext does
+    assert _strays(page), "the scratch document's nodes should still name it"
+    before = len(pickle.dumps(page))
+    book_fixes._adopt_stray_nodes(None, page)
+    assert _strays(page) == []
+    assert len(pickle.dumps(page)) < before
+    assert page.astext().startswith("A page.") and "emphasis" in page.astext()

@@ -91,7 +91,7 @@ def book_pages() -> list[Path]:
 
 
 @pytest.fixture(scope="module")
-def pdf() -> Path:
+def pdf(finished_pdf) -> Path:
     missing = [tool for tool in TOOLS if shutil.which(tool) is None]
     if missing:
         message = f"TeX Live / poppler-utils not installed (missing {', '.join(missing)}; see README)"
