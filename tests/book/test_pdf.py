@@ -1,4 +1,4 @@
-"""The PDF of the whole book (`make pdf`; `make test` builds it first).
+"""The PDF of the whole book (`make pdf`; `make test` builds it while the other tests run).
 
 Its text (``pdftotext``) has every chapter's title and every figure's caption, as the
 HTML book has them, and it embeds as many images (``pdfimages -list``) as the HTML
