@@ -9,8 +9,9 @@ kernel, notebook metadata overrides honoured) and stores the result exactly as m
 record), so the Sphinx build then finds every notebook cached ("Using cached
 notebook") and executes nothing. The differences: the chapters run on ``--jobs`` cores
 at once instead of one after another inside Sphinx, and each kernel is forked from a
-server that has already imported NumPy, SciPy, SymPy, Matplotlib and ipykernel
-(``tools/kernel_forkserver.py``; ``--no-fork`` starts every kernel from nothing).
+server that has already imported NumPy, SciPy, SymPy, Matplotlib, ipykernel and
+myst-nb's ``glue`` (``tools/kernel_forkserver.py``; ``--no-fork`` starts every kernel
+from nothing).
 
 Invalidation is per chapter (see ``tools/chapter_deps.py``): a chapter's cache record
 is dropped when the hash of the ``thandle`` modules it imports (directly or

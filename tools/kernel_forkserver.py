@@ -1,8 +1,9 @@
 """Start Jupyter kernels by forking a process that has already imported the heavy libraries.
 
 Every chapter's kernel imports the same libraries (NumPy, SciPy, SymPy, Matplotlib,
-IPython and ipykernel); a fresh ``python -m ipykernel_launcher`` pays about 0.5 s to
-start and its first cell 1-2 s more, each time, for each of the book's chapters. The
+IPython, ipykernel and myst-nb's ``glue`` with nbformat); a fresh
+``python -m ipykernel_launcher`` pays about 0.5 s to start and its first cell 1-2 s
+more, each time, for each of the book's chapters. The
 fork server pays that once: it imports the libraries, then forks one child per kernel,
 and the child runs ``ipykernel_launcher`` exactly as the command line would (same
 argument list, environment and working directory, its own session as jupyter_client's

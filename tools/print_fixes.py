@@ -112,11 +112,10 @@ def _classic_math(app, config) -> None:
 
 
 def _note_pdf(app, config) -> None:
-    built = (Path(app.outdir).parent / "latex" / PDF_NAME).is_file() or os.environ.get(
-        "THANDLE_PDF_COMING"
-    ) == "1"
+    built = (Path(app.outdir).parent / "latex" / PDF_NAME).is_file()
+    coming = os.environ.get("THANDLE_PDF_COMING") == "1"  # make test builds it beside the tests
     # A new dict (not an update in place), so that Sphinx sees the html config change.
-    config.html_context = {**config.html_context, "thandle_book_pdf": built}
+    config.html_context = {**config.html_context, "thandle_book_pdf": built or coming}
 
 
 def _download_button(app, pagename, templatename, context, doctree) -> None:

@@ -99,20 +99,20 @@ def audit_page(browser, url: str, screenshot: str | None = None, settle_ms: int 
     return audit
 
 
-def audit_pages(browser, urls: dict[str, str], settle_ms: int = 300) -> dict[str, Audit]:
-    """:func:`audit_page` for each ``name: url``, :data:`CONCURRENT_PAGES` loading at once.
+def audit_pages(browser, base_url: str, names: list[str], settle_ms: int = 300) -> dict[str, Audit]:
+    """:func:`audit_page` for each page ``<base_url>/<name>.html``, :data:`CONCURRENT_PAGES`
+    loading at once; the audits by name.
 
     Each page of a batch is inspected once every page of the batch has been idle for
     ``settle_ms``; the screenshot (``THANDLE_SCREENSHOTS=1``) is named after the page.
     """
     audits = {}
-    names = list(urls)
     for first in range(0, len(names), CONCURRENT_PAGES):
         batch = names[first : first + CONCURRENT_PAGES]
         opened = {}
         try:
             for name in batch:
-                opened[name] = _open(browser, urls[name])
+                opened[name] = _open(browser, f"{base_url}/{name}.html")
             for page, _ in opened.values():
                 _wait_until_idle(page)
             next(iter(opened.values()))[0].wait_for_timeout(settle_ms)

@@ -16,7 +16,7 @@ PAGES = toc_files()
 @pytest.fixture(scope="module")
 def audits(browser, serve_html):
     """Every page of the table of contents, audited a few at a time."""
-    return audit_pages(browser, {page: f"{serve_html}/{page}.html" for page in PAGES})
+    return audit_pages(browser, serve_html, PAGES)
 
 
 @pytest.mark.parametrize("page", PAGES)
@@ -51,11 +51,9 @@ def test_audit_catches_a_bad_page(browser, tmp_path):
 
 def test_audits_of_pages_loading_together_stay_apart(browser, tmp_path):
     """Audited side by side, each page keeps its own problems: the bad one fails, the good one passes."""
-    (tmp_path / "bad.html").write_text(BAD_PAGE)
-    (tmp_path / "good.html").write_text(GOOD_PAGE)
-    urls = {name: (tmp_path / f"{name}.html").as_uri() for name in ("bad", "good", "bad-again")}
-    urls["bad-again"] = urls["bad"]
-    audits = audit_pages(browser, urls, settle_ms=0)
+    for name, html in (("bad", BAD_PAGE), ("good", GOOD_PAGE), ("bad-again", BAD_PAGE)):
+        (tmp_path / f"{name}.html").write_text(html)
+    audits = audit_pages(browser, tmp_path.as_uri(), ["bad", "good", "bad-again"], settle_ms=0)
     assert audits["good"].problems == []
     for name in ("bad", "bad-again"):
         problems = "\n".join(audits[name].problems)

@@ -29,7 +29,7 @@ PAGES = ["api/index", "chapters/appendix-instructors-guide"] + [
 @pytest.fixture(scope="module")
 def audits(browser, serve_html):
     """Every reference page, audited a few at a time."""
-    return audit_pages(browser, {page: f"{serve_html}/{page}.html" for page in PAGES})
+    return audit_pages(browser, serve_html, PAGES)
 
 
 @pytest.mark.parametrize("page", PAGES)
