@@ -70,12 +70,18 @@ def _relax(moments: np.ndarray, omega0: np.ndarray, t: np.ndarray, rate: float) 
     J0 = moments * omega0
     size = float(np.linalg.norm(J0))
 
+    i1, i2, i3 = inverse
+    array = np.array
+
+    # The cross products written out: np.cross on one 3-vector costs ten times this.
     def rhs(_t, J):
-        w = inverse * J
-        free = np.cross(J, w)
+        j1, j2, j3 = J
+        w1, w2, w3 = i1 * j1, i2 * j2, i3 * j3
+        f1, f2, f3 = j2 * w3 - j3 * w2, j3 * w1 - j1 * w3, j1 * w2 - j2 * w1  # J x omega
         if rate == 0.0:
-            return free
-        return free + rate * np.cross(J, free) / size
+            return array((f1, f2, f3))
+        g1, g2, g3 = j2 * f3 - j3 * f2, j3 * f1 - j1 * f3, j1 * f2 - j2 * f1  # J x (J x omega)
+        return array((f1 + rate * g1 / size, f2 + rate * g2 / size, f3 + rate * g3 / size))
 
     if t[-1] == 0.0:
         return np.tile(omega0, (t.size, 1))

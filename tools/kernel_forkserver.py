@@ -13,13 +13,16 @@ IPython shell when imported, which must happen inside the kernel. ipykernel's
 application reads ``JPY_PARENT_PID`` when it is imported (a class default), so the child
 passes that one value on its command line instead.
 
-``tools/execute_chapters.py`` uses it through :func:`install`, which replaces the
-``launch_kernel`` that jupyter_client's local provisioner calls, in the executing
-worker process only. A command that is not ``<python> -m ipykernel_launcher ...`` with
-this very Python is launched the ordinary way.
+``tools/execute_chapters.py`` (the cache fill) and ``tools/nbval_reuse.py`` (nbval's
+kernels, in each pytest worker) use it through :func:`install`, which replaces the
+``launch_kernel`` that jupyter_client's local provisioner calls, in that process only. A
+command that is not ``<python> -m ipykernel_launcher ...`` with this very Python is
+launched the ordinary way.
 
-The protocol on the server's stdin/stdout: one JSON line ``{"argv", "env", "cwd"}`` per
-kernel, answered with one line holding the child's pid.
+The protocol on the server's stdin/stdout: one JSON line ``{"argv", "env", "cwd", "quiet"}``
+per kernel (``quiet``: the kernel's stdout and stderr go to /dev/null, for a launch asked
+for with ``stderr=open(os.devnull, "w")`` as nbval's), answered with one line holding the
+child's pid.
 """
 
 from __future__ import annotations
@@ -120,8 +123,10 @@ def _become_kernel(request: dict, ready: int) -> None:
         os.setsid()
         os.write(ready, b"s")
         os.close(ready)
-        devnull = os.open(os.devnull, os.O_RDONLY)
+        devnull = os.open(os.devnull, os.O_RDWR)
         os.dup2(devnull, 0)
+        if request.get("quiet"):  # launched with stderr=/dev/null (as nbval does)
+            os.dup2(devnull, 2)
         os.close(devnull)
         os.dup2(2, 1)  # the protocol pipe is not the kernel's stdout
         os.chdir(request["cwd"])
@@ -198,8 +203,8 @@ class ForkServer:
         if ready.strip() != b"ready":
             raise RuntimeError(f"kernel fork server did not start (said {ready!r})")
 
-    def launch(self, argv: list[str], env: dict, cwd: str) -> ForkedKernel:
-        request = json.dumps({"argv": argv, "env": env, "cwd": cwd}) + "\n"
+    def launch(self, argv: list[str], env: dict, cwd: str, quiet: bool = False) -> ForkedKernel:
+        request = json.dumps({"argv": argv, "env": env, "cwd": cwd, "quiet": quiet}) + "\n"
         self.process.stdin.write(request.encode())
         self.process.stdin.flush()
         return ForkedKernel(int(self.process.stdout.readline()))
@@ -218,18 +223,29 @@ def forkable(argv: list[str]) -> bool:
     )
 
 
-def install() -> ForkServer:
-    """Start a fork server and route jupyter_client's local kernel launches through it."""
-    from jupyter_client.provisioning import local_provisioner
-
+def _started_server() -> ForkServer:
     server = ForkServer()
     # A pool worker leaves by os._exit, past atexit: a multiprocessing finalizer closes the
     # server there, so no server outlives its caller.
     multiprocessing.util.Finalize(server, server.close, exitpriority=10)
+    return server
+
+
+def install(lazy: bool = False) -> ForkServer | None:
+    """Route jupyter_client's local kernel launches in this process through a fork server.
+
+    Returns the started server, or with ``lazy`` None: the server then starts on the
+    first kernel launch it can fork (a process that never starts a kernel never pays
+    for the imports).
+    """
+    from jupyter_client.provisioning import local_provisioner
+
+    servers = [] if lazy else [_started_server()]
     ordinary = local_provisioner.launch_kernel
 
     def launch_kernel(cmd, stdin=None, stdout=None, stderr=None, env=None, independent=False, cwd=None, **kw):
-        if not forkable(cmd) or stdin or stdout or stderr or independent:
+        quiet = stderr is not None and getattr(stderr, "name", None) == os.devnull
+        if not forkable(cmd) or stdin or stdout or (stderr and not quiet) or independent:
             return ordinary(
                 cmd,
                 stdin=stdin,
@@ -240,14 +256,17 @@ def install() -> ForkServer:
                 cwd=cwd,
                 **kw,
             )
+        if not servers:
+            servers.append(_started_server())
+        server = servers[0]
         env = dict(os.environ if env is None else env)
         # jupyter_client's launcher names the launching process; the kernel's parent is the
         # server (ipykernel exits when its parent is gone).
         env["JPY_PARENT_PID"] = str(server.process.pid)
-        return server.launch(list(cmd), env, str(cwd or os.getcwd()))
+        return server.launch(list(cmd), env, str(cwd or os.getcwd()), quiet)
 
     local_provisioner.launch_kernel = launch_kernel
-    return server
+    return servers[0] if servers else None
 
 
 if __name__ == "__main__" and sys.argv[1:] == ["--serve"]:

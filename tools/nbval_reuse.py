@@ -32,6 +32,7 @@ stays honest.
 from __future__ import annotations
 
 import json
+import os
 import sys
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -71,6 +72,22 @@ class _Hooks:
 
 def pytest_addhooks(pluginmanager) -> None:
     pluginmanager.add_hookspecs(_Hooks)
+
+
+def pytest_configure(config) -> None:
+    """Under nbval, fork the chapters' kernels from a server that has imported the libraries.
+
+    A chapter's first cell then takes about 0.1 s instead of 3-7 s of imports (see
+    ``tools/kernel_forkserver.py``); ``THANDLE_FRESH_KERNELS=1`` starts them from nothing.
+    A forked kernel could hide one thing a fresh one shows: a submodule used as an
+    attribute (``scipy.integrate.quad`` after ``import scipy``) that only the preload
+    imported; ``tests/book/test_chapter_imports.py`` checks every chapter for that.
+    """
+    nbval = config.getoption("nbval", False) or config.getoption("nbval_lax", False)
+    if nbval and os.environ.get("THANDLE_FRESH_KERNELS") != "1":
+        from kernel_forkserver import install
+
+        install(lazy=True)
 
 
 def _is_nbval_cell(item) -> bool:

@@ -1,8 +1,8 @@
 """tools/kernel_forkserver.py: a forked kernel runs a notebook as a fresh one would.
 
 The executions run in a subprocess: installing the fork server replaces jupyter_client's
-kernel launcher for the whole process, and nbval's kernels in this pytest worker must
-stay ordinary ones.
+kernel launcher for the whole process, which must not change under the tests that run
+in this pytest worker.
 """
 
 from __future__ import annotations
@@ -98,6 +98,44 @@ def test_a_failing_cell_is_reported_by_a_forked_kernel(tmp_path):
     results = _run(tmp_path, ["x = 1", "raise ValueError('the probe fails here')"])
     for run in (results["False"][0], *results["True"]):
         assert run["error"] is not None and "the probe fails here" in run["error"]
+
+
+NBVAL_RUNNER = """
+import json, os, sys
+sys.path.insert(0, {tools!r})
+from kernel_forkserver import install
+from nbval.kernel import RunningKernel
+
+before = install(lazy=True)
+kernel = RunningKernel("python3", cwd={cwd!r})   # as nbval starts a chapter's kernel
+kernel.kc.execute("import os, sys\\n"
+                  "print(os.getppid(), os.readlink('/proc/self/fd/2'), 'numpy' in sys.modules)")
+said = ""
+while True:
+    message = kernel.kc.get_iopub_msg(timeout=60)
+    if message["msg_type"] == "stream":
+        said += message["content"]["text"]
+    if message["msg_type"] == "status" and message["content"]["execution_state"] == "idle" and said:
+        break
+kernel.stop()
+print(json.dumps({{"lazy": before is None, "said": said.split(), "me": os.getpid()}}))
+"""
+
+
+def test_nbvals_kernel_is_forked_after_a_lazy_install(tmp_path):
+    """``tools/nbval_reuse.py`` installs the server lazily under nbval, whose kernels are
+    launched with stderr=/dev/null: they are forked (their parent is the server, and
+    the server's imports are there) and keep their stderr quiet, as nbval asked."""
+    script = NBVAL_RUNNER.format(tools=str(TOOLS), cwd=str(tmp_path))
+    done = subprocess.run(
+        [sys.executable, "-c", script], capture_output=True, text=True, timeout=300, cwd=ROOT
+    )
+    assert done.returncode == 0, done.stderr[-3000:]
+    result = json.loads(done.stdout.strip().splitlines()[-1])
+    parent, stderr, preloaded = result["said"]
+    assert result["lazy"]  # no server until the first kernel
+    assert int(parent) != result["me"]  # a fresh kernel's parent would be the runner itself
+    assert stderr == "/dev/null" and preloaded == "True"
 
 
 @pytest.mark.parametrize(
