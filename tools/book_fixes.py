@@ -19,6 +19,9 @@
   the API doctrees were 42.6 MB instead of 15.2 MB and took 2.7 s instead of 0.1 s to
   unpickle, which Sphinx does several times per page. :func:`_adopt_stray_nodes` points
   them back at the page's own document.
+- pybtex looks its plugins up by scanning the entry points of every installed
+  distribution, once per lookup: sphinxcontrib-bibtex makes 66 lookups per build, 0.7 s
+  of the main process. :func:`_remember_pybtex_plugins` scans once per (group, name).
 """
 
 from __future__ import annotations
@@ -90,7 +93,28 @@ def _adopt_stray_nodes(app, doctree) -> None:
             node._document = doctree
 
 
+def _remember_pybtex_plugins() -> None:
+    import functools
+
+    import pybtex.plugin
+
+    scan = pybtex.plugin.entry_points
+    if hasattr(scan, "remembered"):  # done already in this process
+        return
+
+    @functools.cache
+    def remembered(group, name):
+        return tuple(scan(group=group) if name is None else scan(group=group, name=name))
+
+    def entry_points(*, group, name=None):
+        return remembered(group, name)
+
+    entry_points.remembered = remembered
+    pybtex.plugin.entry_points = entry_points
+
+
 def setup(app):
+    _remember_pybtex_plugins()
     # After myst-nb's own html-page-context handler, which adds the per-page scripts.
     app.connect("html-page-context", _fix_page, priority=900)
     app.connect("builder-inited", _declare_parallel_safe)

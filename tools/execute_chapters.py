@@ -55,6 +55,11 @@ DEPS_FILE = BUILD / ".chapter-deps.json"
 STAMPS = BUILD / ".chapter-stamps"
 EXECUTIONS_LOG = BUILD / "executions.log"
 TIMES_FILE = BUILD / "execution-times.json"
+#: Entries of SymPy's cache in the book's kernels (SymPy's default is 1000). The
+#: symbolic chapters' simplifications revisit more subexpressions than that: 8 % less
+#: CPU for the sympy-heavy chapters. A cache only remembers; nbval's kernels keep
+#: SymPy's default, and the determinism probe compares their outputs with the book's.
+SYMPY_CACHE_SIZE = 100_000
 
 
 def log_execution(chapter: str, by: str, log: Path = EXECUTIONS_LOG) -> None:
@@ -222,6 +227,8 @@ def main(argv: list[str] | None = None) -> int:
         return 0
 
     times = json.loads(TIMES_FILE.read_text()) if TIMES_FILE.is_file() else {}
+    # Read by sympy when it is imported: in the fork servers, or each fresh kernel.
+    os.environ.setdefault("SYMPY_CACHE_SIZE", str(SYMPY_CACHE_SIZE))
     failures = []
     start = time.perf_counter()
     # The longest chapters first, by last recorded time, so the two cores finish together.

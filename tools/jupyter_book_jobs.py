@@ -9,7 +9,9 @@ the three that say nothing; the pages come out byte for byte as from a serial bu
 
 from __future__ import annotations
 
+import atexit
 import functools
+import os
 import sys
 from pathlib import Path
 
@@ -27,8 +29,24 @@ def main(argv: list[str]) -> int:
 
     # The build command imports build_sphinx from jupyter_book.sphinx when it runs.
     book_sphinx.build_sphinx = functools.partial(book_sphinx.build_sphinx, jobs=int(argv[0]))
-    return command(args=argv[1:], prog_name="jupyter-book", standalone_mode=True)
+    try:
+        return command(args=argv[1:], prog_name="jupyter-book", standalone_mode=True)
+    except SystemExit as done:  # click ends the command with sys.exit
+        return done.code if isinstance(done.code, int) else (0 if done.code is None else 1)
+
+
+def exit_now(status: int) -> None:
+    """End the process without tearing down its heap.
+
+    After the build, Python would spend 1.7 s freeing the environment and doctrees one
+    object at a time; everything is written and closed by then. The exit handlers
+    still run, and the output is flushed.
+    """
+    atexit._run_exitfuncs()
+    sys.stdout.flush()
+    sys.stderr.flush()
+    os._exit(status)
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1:]))
+    exit_now(main(sys.argv[1:]))

@@ -75,3 +75,47 @@ def test_nodes_parsed_in_a_scratch_document_are_adopted_by_the_page():
     assert _strays(page) == []
     assert len(pickle.dumps(page)) < before
     assert page.astext().startswith("A page.") and "emphasis" in page.astext()
+
+
+def test_pybtex_plugins_are_found_with_one_scan_per_lookup(monkeypatch):
+    import pybtex.plugin
+
+    scans = []
+
+    def counting_scan(**query):
+        scans.append(query)
+        return ()
+
+    monkeypatch.setattr(pybtex.plugin, "entry_points", counting_scan)
+    book_fixes._remember_pybtex_plugins()
+    book_fixes._remember_pybtex_plugins()  # a second setup keeps the first memory
+    for _ in range(3):
+        assert pybtex.plugin.entry_points(group="pybtex.style.formatting", name="alpha") == ()
+        assert pybtex.plugin.entry_points(group="pybtex.backends") == ()
+    assert scans == [{"group": "pybtex.style.formatting", "name": "alpha"}, {"group": "pybtex.backends"}]
+
+
+def test_the_real_plugins_are_still_found(monkeypatch):
+    import pybtex.plugin
+
+    monkeypatch.setattr(pybtex.plugin, "entry_points", pybtex.plugin.entry_points)  # undone after the test
+    expected = pybtex.plugin.find_plugin("pybtex.style.formatting", "alpha")
+    book_fixes._remember_pybtex_plugins()
+    assert pybtex.plugin.find_plugin("pybtex.style.formatting", "alpha") is expected
+    assert "alpha" in set(pybtex.plugin.enumerate_plugin_names("pybtex.style.formatting"))
+
+
+@pytest.mark.parametrize(("page", "status"), [("# A page\n", 0), ("# A page\n\n{doc}`no-such-page`\n", 1)])
+def test_the_build_ends_with_the_status_of_the_build(tmp_path, page, status):
+    """jupyter_book_jobs ends the process at once after the build (no heap teardown):
+    the exit status is the build's, and a good build's pages are written."""
+    import subprocess
+
+    (tmp_path / "_config.yml").write_text("title: t\nexecute:\n  execute_notebooks: 'off'\n")
+    (tmp_path / "_toc.yml").write_text("format: jb-book\nroot: index\n")
+    (tmp_path / "index.md").write_text(page)
+    command = [sys.executable, str(ROOT / "tools" / "jupyter_book_jobs.py"), "1", "build", "--warningiserror"]
+    done = subprocess.run([*command, "--quiet", str(tmp_path)], capture_output=True, text=True, timeout=300)
+    assert done.returncode == status, done.stdout[-2000:] + done.stderr[-2000:]
+    if status == 0:
+        assert (tmp_path / "_build" / "html" / "index.html").is_file()
