@@ -7,8 +7,8 @@ folder, the ``timeout`` and ``allow_errors`` of ``_config.yml``, the notebook's 
 kernel, notebook metadata overrides honoured) and stores the result exactly as myst-nb does
 (``cache_notebook_bundle`` of the executed notebook under the notebook's project
 record), so the Sphinx build then finds every notebook cached ("Using cached
-notebook") and executes nothing. The differences: the chapters run on ``--jobs`` cores
-at once instead of one after another inside Sphinx, and each kernel is forked from a
+notebook") and executes nothing. The differences: ``--jobs`` chapters run at a time
+instead of one after another inside Sphinx, and each kernel is forked from a
 server that has already imported NumPy, SciPy, SymPy, Matplotlib, ipykernel and
 myst-nb's ``glue`` (``tools/kernel_forkserver.py``; ``--no-fork`` starts every kernel
 from nothing).
@@ -221,7 +221,7 @@ def main(argv: list[str] | None = None) -> int:
         if record is None:
             stale.append(path)
     fresh = [p for p in chapters if p not in stale]
-    print(f"execute_chapters: {len(fresh)} chapters cached, {len(stale)} to execute on {args.jobs} cores")
+    print(f"execute_chapters: {len(fresh)} chapters cached, {len(stale)} to execute, {args.jobs} at a time")
     if not stale:
         _save_deps(old, deps, chapters, print_)
         return 0
