@@ -8,9 +8,11 @@ ASSETS := vendor/.fetched
 EXPLORER_DATA := _build/explorer-data/thandle-explorer-data.mjs
 HTML   := _build/html
 JOBS   ?= 2
-# Kernels that fill the execution cache at once: one more than JOBS, because each kernel
-# spends about 0.3 s of its start and shutdown waiting on messages, not computing.
-FILL_JOBS ?= $(shell expr $(JOBS) + 1)
+# Processes of `make book`'s two phases (kernels filling the execution cache, Sphinx
+# workers): one more than JOBS, the cores. A kernel spends about 0.3 s of its start and
+# shutdown waiting on messages, and Sphinx's main process resolves each page alone
+# before a worker writes it; the extra process fills the core each leaves idle.
+BUILD_JOBS ?= $(shell expr $(JOBS) + 1)
 
 .PHONY: book check lint pdf test lab explorer bench binder-check clean venv
 
@@ -34,14 +36,14 @@ $(EXPLORER_DATA): $(STAMP) tools/write_explorer_data.py $(wildcard explorer/*.mj
 
 # Strict: a Sphinx warning is an error, a failing cell fails the build. Executed
 # notebooks are cached in _build/.jupyter_cache. tools/execute_chapters.py first
-# executes every stale chapter, $(FILL_JOBS) at a time (as myst-nb's cache mode would), and
+# executes every stale chapter, $(BUILD_JOBS) at a time (as myst-nb's cache mode would), and
 # drops a chapter's cached run only when a thandle module it imports changed
 # (tools/chapter_deps.py), so the Sphinx build itself executes nothing; it then reads
-# and writes the pages on $(JOBS) cores (tools/jupyter_book_jobs.py).
+# and writes the pages with $(BUILD_JOBS) processes (tools/jupyter_book_jobs.py).
 book: $(STAMP) $(ASSETS) $(EXPLORER_DATA)
 	@mkdir -p _build
-	$(BIN)/python tools/execute_chapters.py --jobs $(FILL_JOBS)
-	$(BIN)/python tools/jupyter_book_jobs.py $(JOBS) build --warningiserror --nitpick --keep-going --quiet .
+	$(BIN)/python tools/execute_chapters.py --jobs $(BUILD_JOBS)
+	$(BIN)/python tools/jupyter_book_jobs.py $(BUILD_JOBS) build --warningiserror --nitpick --keep-going --quiet .
 	@echo "The book: $(CURDIR)/$(HTML)/index.html"
 
 # The whole book as one PDF (Jupyter Book's LaTeX builder, XeLaTeX; needs Debian's TeX
@@ -50,7 +52,7 @@ book: $(STAMP) $(ASSETS) $(EXPLORER_DATA)
 # download button links it (from the next `make book` on).
 pdf: $(STAMP) $(ASSETS) $(EXPLORER_DATA)
 	@mkdir -p _build $(HTML)
-	$(BIN)/python tools/execute_chapters.py --jobs $(FILL_JOBS)
+	$(BIN)/python tools/execute_chapters.py --jobs $(BUILD_JOBS)
 	$(BIN)/jupyter-book build --builder pdflatex --warningiserror --nitpick --keep-going --quiet .
 	cp _build/latex/thandle-book.pdf $(HTML)/thandle-book.pdf
 	@echo "The PDF: $(CURDIR)/$(HTML)/thandle-book.pdf"
