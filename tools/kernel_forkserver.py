@@ -73,6 +73,11 @@ def _serve() -> None:
     os.environ["PYDEVD_DISABLE_FILE_VALIDATION"] = "1"
     import importlib
 
+    from lean_imports import skip_unused_format_grammar
+
+    # nbformat's jsonschema would compile rfc3987-syntax's grammar for every server (1.1 s);
+    # no chapter checks an IRI's format (tests/book/test_chapter_imports.py).
+    skip_unused_format_grammar()
     for name in PRELOAD:
         importlib.import_module(name)
     # Reap each kernel as it exits, so that its CPU time is counted as the server's (and,

@@ -7,8 +7,10 @@ every process. nbformat validates notebooks without a format checker, so the gra
 never used. :func:`skip_unused_format_grammar` makes that optional import fail, as it
 would were the package absent; jsonschema then simply offers no "iri" check.
 
-Used by ``tools/execute_chapters.py`` and ``tools/jupyter_book_jobs.py`` only, never in
-a kernel (a chapter sees the environment a reader's kernel sees).
+Used by ``tools/execute_chapters.py``, ``tools/jupyter_book_jobs.py`` and the kernel fork
+server (``tools/kernel_forkserver.py``), so the forked kernels of the build and of nbval
+have no "iri" format check either; a reader's fresh kernel has it. No chapter uses it:
+``tests/book/test_chapter_imports.py`` fails on a chapter that imports rfc3987-syntax.
 """
 
 from __future__ import annotations
