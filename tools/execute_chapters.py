@@ -114,11 +114,21 @@ def cell_times(notebook) -> list[dict]:
 _FORK_SERVER = None
 
 
+def _share_fork_server(server, lock) -> None:
+    """Pool initializer: this worker forks its kernels from the server :func:`main` started."""
+    global _FORK_SERVER
+    from kernel_forkserver import install
+
+    install(shared=(server, lock))
+    _FORK_SERVER = server
+
+
 def execute_one(path: str, cwd: str, timeout, allow_errors: bool, fork: bool = True) -> dict:
     """Worker: execute one notebook like myst-nb's cache mode; timing recorded apart.
 
-    With ``fork`` the kernel is forked from this worker's fork server (started on the
-    first call, see ``tools/kernel_forkserver.py``) instead of started from nothing.
+    With ``fork`` the kernel is forked from a fork server (``tools/kernel_forkserver.py``):
+    the one :func:`main` shares with its workers, or else this process's own, started on
+    the first call, instead of started from nothing.
     """
     global _FORK_SERVER
     import nbformat
@@ -173,6 +183,15 @@ def main(argv: list[str] | None = None) -> int:
             file=sys.stderr,
         )
         return 2
+    # Read by sympy when it is imported: in the fork server, or each fresh kernel.
+    os.environ.setdefault("SYMPY_CACHE_SIZE", str(SYMPY_CACHE_SIZE))
+    server = None
+    if args.fork:
+        from kernel_forkserver import start_server
+
+        # One server for all workers; it imports the libraries while the stale chapters
+        # are found (and is closed unused if there are none).
+        server = start_server(wait=False)
     chapters = [Path(c).resolve() for c in args.chapters] or toc_notebooks()
     deps = book_dependencies(chapters)
     old = json.loads(DEPS_FILE.read_text()) if DEPS_FILE.is_file() else {}
@@ -227,13 +246,17 @@ def main(argv: list[str] | None = None) -> int:
         return 0
 
     times = json.loads(TIMES_FILE.read_text()) if TIMES_FILE.is_file() else {}
-    # Read by sympy when it is imported: in the fork servers, or each fresh kernel.
-    os.environ.setdefault("SYMPY_CACHE_SIZE", str(SYMPY_CACHE_SIZE))
     failures = []
     start = time.perf_counter()
     # The longest chapters first, by last recorded time, so the two cores finish together.
     stale.sort(key=lambda p: -(times.get(str(p.relative_to(ROOT)), {}).get("total_s") or 0))
-    with ProcessPoolExecutor(max_workers=max(1, min(args.jobs, len(stale)))) as pool:
+    shared = {}
+    if server is not None:
+        import multiprocessing
+
+        server.wait_ready()
+        shared = {"initializer": _share_fork_server, "initargs": (server, multiprocessing.Lock())}
+    with ProcessPoolExecutor(max_workers=max(1, min(args.jobs, len(stale))), **shared) as pool:
         futures = {}
         for path in stale:
             cwd = str(path.parent)

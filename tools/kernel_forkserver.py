@@ -17,7 +17,9 @@ passes that one value on its command line instead.
 kernels, in each pytest worker) use it through :func:`install`, which replaces the
 ``launch_kernel`` that jupyter_client's local provisioner calls, in that process only. A
 command that is not ``<python> -m ipykernel_launcher ...`` with this very Python is
-launched the ordinary way.
+launched the ordinary way. The cache fill starts one server before it has worked out
+which chapters are stale (:func:`start_server` with ``wait=False``), and its pool's
+workers share it, one launch at a time (``install(shared=(server, lock))``).
 
 The protocol on the server's stdin/stdout: one JSON line ``{"argv", "env", "cwd", "quiet"}``
 per kernel (``quiet``: the kernel's stdout and stderr go to /dev/null, for a launch asked
@@ -27,6 +29,7 @@ child's pid.
 
 from __future__ import annotations
 
+import contextlib
 import json
 import multiprocessing.util
 import os
@@ -200,13 +203,22 @@ class ForkedKernel:
 class ForkServer:
     """A running fork server (a child process of the caller)."""
 
-    def __init__(self) -> None:
+    def __init__(self, wait: bool = True) -> None:
         self.process = subprocess.Popen(
             [sys.executable, __file__, "--serve"], stdin=subprocess.PIPE, stdout=subprocess.PIPE
         )
+        self._ready = False
+        if wait:
+            self.wait_ready()
+
+    def wait_ready(self) -> None:
+        """Return once the server has imported the libraries and takes requests."""
+        if self._ready:
+            return
         ready = self.process.stdout.readline()
         if ready.strip() != b"ready":
             raise RuntimeError(f"kernel fork server did not start (said {ready!r})")
+        self._ready = True
 
     def launch(self, argv: list[str], env: dict, cwd: str, quiet: bool = False) -> ForkedKernel:
         request = json.dumps({"argv": argv, "env": env, "cwd": cwd, "quiet": quiet}) + "\n"
@@ -215,6 +227,9 @@ class ForkServer:
         return ForkedKernel(int(self.process.stdout.readline()))
 
     def close(self) -> None:
+        """Let the server end once its kernels have (or at once, if it is still importing)."""
+        if not self._ready:
+            self.process.kill()
         self.process.stdin.close()
         self.process.wait()
 
@@ -228,24 +243,34 @@ def forkable(argv: list[str]) -> bool:
     )
 
 
-def _started_server() -> ForkServer:
-    server = ForkServer()
+def start_server(wait: bool = True) -> ForkServer:
+    """Start a fork server, closed when this process exits.
+
+    With ``wait`` False it returns at once, and the server imports the libraries while
+    the caller goes on; :meth:`ForkServer.wait_ready` waits for it.
+    """
+    server = ForkServer(wait=wait)
     # A pool worker leaves by os._exit, past atexit: a multiprocessing finalizer closes the
     # server there, so no server outlives its caller.
     multiprocessing.util.Finalize(server, server.close, exitpriority=10)
     return server
 
 
-def install(lazy: bool = False) -> ForkServer | None:
+def install(lazy: bool = False, shared: tuple[ForkServer, object] | None = None) -> ForkServer | None:
     """Route jupyter_client's local kernel launches in this process through a fork server.
 
     Returns the started server, or with ``lazy`` None: the server then starts on the
     first kernel launch it can fork (a process that never starts a kernel never pays
-    for the imports).
+    for the imports). With ``shared`` = ``(server, lock)``, the launches go to a ready
+    server that a parent process started before forking this one, one request at a
+    time under the multiprocessing ``lock``: the cache fill's workers share one server.
     """
     from jupyter_client.provisioning import local_provisioner
 
-    servers = [] if lazy else [_started_server()]
+    if shared is not None:
+        servers, one_at_a_time = [shared[0]], shared[1]
+    else:
+        servers, one_at_a_time = ([] if lazy else [start_server()]), contextlib.nullcontext()
     ordinary = local_provisioner.launch_kernel
 
     def launch_kernel(cmd, stdin=None, stdout=None, stderr=None, env=None, independent=False, cwd=None, **kw):
@@ -262,13 +287,14 @@ def install(lazy: bool = False) -> ForkServer | None:
                 **kw,
             )
         if not servers:
-            servers.append(_started_server())
+            servers.append(start_server())
         server = servers[0]
         env = dict(os.environ if env is None else env)
         # jupyter_client's launcher names the launching process; the kernel's parent is the
         # server (ipykernel exits when its parent is gone).
         env["JPY_PARENT_PID"] = str(server.process.pid)
-        return server.launch(list(cmd), env, str(cwd or os.getcwd()), quiet)
+        with one_at_a_time:
+            return server.launch(list(cmd), env, str(cwd or os.getcwd()), quiet)
 
     local_provisioner.launch_kernel = launch_kernel
     return servers[0] if servers else None

@@ -60,7 +60,7 @@ print(json.dumps(results))
 """
 
 
-def _run(tmp_path, cells):
+def _probe_notebook(tmp_path, cells) -> Path:
     folder = tmp_path / "chapter-folder"
     folder.mkdir()
     notebook = nbformat.v4.new_notebook()
@@ -68,12 +68,22 @@ def _run(tmp_path, cells):
     notebook.cells = [nbformat.v4.new_code_cell(source) for source in cells]
     path = folder / "probe.ipynb"
     nbformat.write(notebook, path)
-    script = RUNNER.format(tools=str(TOOLS), path=str(path), cwd=str(folder))
+    return path
+
+
+def _run_script(template, path: Path):
+    """Run ``template`` (filled with the tools folder, ``path`` and its folder) in a new
+    Python; return the JSON of its last printed line."""
+    script = template.format(tools=str(TOOLS), path=str(path), cwd=str(path.parent))
     done = subprocess.run(
         [sys.executable, "-c", script], capture_output=True, text=True, timeout=300, cwd=ROOT, check=False
     )
     assert done.returncode == 0, done.stderr[-3000:]
     return json.loads(done.stdout.strip().splitlines()[-1])
+
+
+def _run(tmp_path, cells):
+    return _run_script(RUNNER, _probe_notebook(tmp_path, cells))
 
 
 def test_a_forked_kernel_shows_what_a_fresh_kernel_shows(tmp_path):
@@ -126,16 +136,34 @@ def test_nbvals_kernel_is_forked_after_a_lazy_install(tmp_path):
     """``tools/nbval_reuse.py`` installs the server lazily under nbval, whose kernels are
     launched with stderr=/dev/null: they are forked (their parent is the server, and
     the server's imports are there) and keep their stderr quiet, as nbval asked."""
-    script = NBVAL_RUNNER.format(tools=str(TOOLS), cwd=str(tmp_path))
-    done = subprocess.run(
-        [sys.executable, "-c", script], capture_output=True, text=True, timeout=300, cwd=ROOT
-    )
-    assert done.returncode == 0, done.stderr[-3000:]
-    result = json.loads(done.stdout.strip().splitlines()[-1])
+    result = _run_script(NBVAL_RUNNER, tmp_path / "no-notebook")  # the kernel starts in tmp_path
     parent, stderr, preloaded = result["said"]
     assert result["lazy"]  # no server until the first kernel
     assert int(parent) != result["me"]  # a fresh kernel's parent would be the runner itself
     assert stderr == "/dev/null" and preloaded == "True"
+
+
+SHARED_RUNNER = """
+import json, multiprocessing, sys
+sys.path.insert(0, {tools!r})
+from concurrent.futures import ProcessPoolExecutor
+import execute_chapters
+from kernel_forkserver import start_server
+
+server = start_server(wait=False)   # as execute_chapters.main does
+server.wait_ready()
+with ProcessPoolExecutor(2, initializer=execute_chapters._share_fork_server,
+                         initargs=(server, multiprocessing.Lock())) as pool:
+    runs = list(pool.map(execute_chapters.execute_one, [{path!r}] * 3, [{cwd!r}] * 3, [120] * 3, [False] * 3))
+said = ["".join(o.get("text", "") for o in run["notebook"].cells[0].outputs) for run in runs]
+print(json.dumps({{"server": server.process.pid, "parents": [int(s.split()[0]) for s in said]}}))
+"""
+
+
+def test_the_cache_fills_workers_share_one_server(tmp_path):
+    """execute_chapters starts one server and its pool's workers fork every kernel from it."""
+    result = _run_script(SHARED_RUNNER, _probe_notebook(tmp_path, ["import os\nprint(os.getppid())"]))
+    assert result["parents"] == [result["server"]] * 3
 
 
 @pytest.mark.parametrize(
