@@ -119,8 +119,7 @@ def _share_fork_server(server, lock) -> None:
     global _FORK_SERVER
     from kernel_forkserver import install
 
-    install(shared=(server, lock))
-    _FORK_SERVER = server
+    _FORK_SERVER = install(shared=(server, lock))
 
 
 def execute_one(path: str, cwd: str, timeout, allow_errors: bool, fork: bool = True) -> dict:
@@ -248,7 +247,7 @@ def main(argv: list[str] | None = None) -> int:
     times = json.loads(TIMES_FILE.read_text()) if TIMES_FILE.is_file() else {}
     failures = []
     start = time.perf_counter()
-    # The longest chapters first, by last recorded time, so the two cores finish together.
+    # The longest chapters first, by last recorded time, so the workers finish together.
     stale.sort(key=lambda p: -(times.get(str(p.relative_to(ROOT)), {}).get("total_s") or 0))
     shared = {}
     if server is not None:

@@ -80,8 +80,8 @@ def pytest_configure(config) -> None:
     A chapter's first cell then takes about 0.1 s instead of 3-7 s of imports (see
     ``tools/kernel_forkserver.py``); ``THANDLE_FRESH_KERNELS=1`` starts them from nothing.
     A forked kernel could hide one thing a fresh one shows: a submodule used as an
-    attribute (``scipy.integrate.quad`` after ``import scipy``) that only the preload
-    imported; ``tests/book/test_chapter_imports.py`` checks every chapter for that.
+    attribute (``xml.dom`` after ``import xml``) that only the preload imported;
+    ``tests/book/test_chapter_imports.py`` checks every chapter for that.
     """
     nbval = config.getoption("nbval", False) or config.getoption("nbval_lax", False)
     if nbval and os.environ.get("THANDLE_FRESH_KERNELS") != "1":
