@@ -40,10 +40,11 @@ $(EXPLORER_DATA): $(STAMP) tools/write_explorer_data.py $(wildcard explorer/*.mj
 # drops a chapter's cached run only when a thandle module it imports changed
 # (tools/chapter_deps.py), so the Sphinx build itself executes nothing; it then reads
 # and writes the pages with $(BUILD_JOBS) processes (tools/jupyter_book_jobs.py).
+# tools/build_book.py runs the two, Sphinx starting up while the chapters execute and
+# reading the pages once they are all cached.
 book: $(STAMP) $(ASSETS) $(EXPLORER_DATA)
 	@mkdir -p _build
-	$(BIN)/python tools/execute_chapters.py --jobs $(BUILD_JOBS)
-	$(BIN)/python tools/jupyter_book_jobs.py $(BUILD_JOBS) build --warningiserror --nitpick --keep-going --quiet .
+	$(BIN)/python tools/build_book.py $(BUILD_JOBS) build --warningiserror --nitpick --keep-going --quiet .
 	@echo "The book: $(CURDIR)/$(HTML)/index.html"
 
 # The whole book as one PDF (Jupyter Book's LaTeX builder, XeLaTeX; needs Debian's TeX

@@ -8,10 +8,11 @@ kernel, notebook metadata overrides honoured) and stores the result exactly as m
 (``cache_notebook_bundle`` of the executed notebook under the notebook's project
 record), so the Sphinx build then finds every notebook cached ("Using cached
 notebook") and executes nothing. The differences: ``--jobs`` chapters run at a time
-instead of one after another inside Sphinx, and each kernel is forked from a
+instead of one after another inside Sphinx, each kernel is forked from a
 server that has already imported NumPy, SciPy, SymPy, Matplotlib, ipykernel and
 myst-nb's ``glue`` (``tools/kernel_forkserver.py``; ``--no-fork`` starts every kernel
-from nothing).
+from nothing), and what a cell printed is stored as one chunk per stream
+(:func:`merge_stream_chunks`).
 
 Invalidation is per chapter (see ``tools/chapter_deps.py``): a chapter's cache record
 is dropped when the hash of the ``thandle`` modules it imports (directly or
@@ -111,6 +112,30 @@ def cell_times(notebook) -> list[dict]:
     return rows
 
 
+def merge_stream_chunks(notebook) -> None:
+    """Join each run of stream outputs into one output per stream, its text as sent.
+
+    A kernel sends what a cell prints in chunks whose boundaries depend on timing: a
+    print's text and its newline can arrive as two. myst-nb's ``nb_merge_streams`` strips
+    the end of each chunk and adds a newline, so a boundary inside a line became a line
+    break (or a blank line) on the page in one build and not in the next. Joined here,
+    each stream reaches myst-nb as one chunk. Outputs between the runs keep their place.
+    """
+    for cell in notebook.cells:
+        merged, run = [], {}
+        for output in cell.get("outputs", []):
+            if output.get("output_type") != "stream":
+                merged.append(output)
+                run = {}
+            elif output.get("name") in run:
+                run[output.get("name")]["text"] += output.get("text", "")
+            else:
+                run[output.get("name")] = output
+                merged.append(output)
+        if "outputs" in cell:
+            cell["outputs"] = merged
+
+
 _FORK_SERVER = None
 
 
@@ -144,9 +169,11 @@ def execute_one(path: str, cwd: str, timeout, allow_errors: bool, fork: bool = T
         notebook, cwd=cwd, timeout=timeout, allow_errors=allow_errors, meta_override=True, record_timing=True
     )
     cells = cell_times(result.nb)
-    # myst-nb records no timing: keep the cached notebook identical to what it would store.
+    # myst-nb records no timing: keep the cached notebook as it would store it (but for
+    # the printed text, joined into one chunk per stream).
     for cell in result.nb.cells:
         cell.get("metadata", {}).pop("execution", None)
+    merge_stream_chunks(result.nb)
     kernel_start = _seconds(started.isoformat(), cells[0]["started"]) if cells else None
     return {
         "path": path,

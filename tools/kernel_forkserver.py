@@ -7,9 +7,10 @@ more, each time, for each of the book's chapters. The
 fork server pays that once: it imports the libraries, then forks one child per kernel,
 and the child runs ``ipykernel_launcher`` exactly as the command line would (same
 argument list, environment and working directory, its own session as jupyter_client's
-launcher gives it). Only third-party libraries are imported beforehand, never
-``thandle`` or ``matplotlib.pyplot``: both register display hooks with the running
-IPython shell when imported, which must happen inside the kernel. ipykernel's
+launcher gives it). Beside the libraries, the server computes the T-handle's closed
+forms once (:data:`SHARED_RESULTS`), so that every kernel starts with them cached. It
+never imports ``thandle.plotting`` or ``matplotlib.pyplot``: both register display hooks
+with the running IPython shell when imported, which must happen inside the kernel. ipykernel's
 application reads ``JPY_PARENT_PID`` when it is imported (a class default), so the child
 passes that one value on its command line instead.
 
@@ -64,6 +65,27 @@ PRELOAD = (
     "myst_nb.ext.glue",
 )
 
+#: Results of ``thandle`` that many chapters use, each kept by ``functools.cache``: the
+#: T-handle's integrals, centre of mass, moments and the boundaries of its regions
+#: (SymPy, about 1.2 s). The server computes them once and every forked kernel inherits
+#: them, instead of each of the chapters (and the explorers) computing them again. They
+#: are pure SymPy; :func:`_compute_shared_results` checks that nothing that hooks into
+#: a shell came with them.
+SHARED_RESULTS = (
+    "thandle.symbolic:integrand_table",
+    "thandle.symbolic:component_integrals",
+    "thandle.symbolic:volume",
+    "thandle.symbolic:center_of_mass",
+    "thandle.symbolic:ratio_moments",
+    "thandle.boundaries:equal_moment_conditions",
+    "thandle.boundaries:boundary_curves",
+    "thandle.boundaries:boundary_asymptote",
+)
+
+#: Modules that register display hooks with the IPython shell when imported: a kernel
+#: must import them itself (the server has no shell).
+SHELL_HOOKED = ("thandle.plotting", "matplotlib.pyplot")
+
 #: What ipykernel's ``init_gui_pylab`` sets before any user code runs; matplotlib reads it
 #: when it is imported, so the server sets it first, as the kernel would.
 INLINE_BACKEND = "module://matplotlib_inline.backend_inline"
@@ -83,6 +105,7 @@ def _serve() -> None:
     skip_unused_format_grammar()
     for name in PRELOAD:
         importlib.import_module(name)
+    _compute_shared_results()
     # Reap each kernel as it exits, so that its CPU time is counted as the server's (and,
     # through the server, its caller's, as `time make book` reports it).
     signal.signal(signal.SIGCHLD, _reap)
@@ -109,6 +132,18 @@ def _serve() -> None:
             os.wait()
         except ChildProcessError:
             break
+
+
+def _compute_shared_results(names=SHARED_RESULTS) -> None:
+    """Call each ``module:function`` of ``names`` once, so that forked kernels inherit its cache."""
+    import importlib
+
+    for name in names:
+        module, function = name.split(":")
+        getattr(importlib.import_module(module), function)()
+    hooked = [name for name in SHELL_HOOKED if name in sys.modules]
+    if hooked:
+        raise RuntimeError(f"the fork server imported {hooked}, which must be imported inside a kernel")
 
 
 def _reap(signum, frame) -> None:

@@ -22,11 +22,11 @@ sys.path.insert(0, str(TOOLS))
 from kernel_forkserver import forkable  # noqa: E402
 
 # What the kernel reports about itself: its session, folder and import path,
-# whether the libraries the server must not import are still unimported, and a figure
-# shown by the inline backend.
+# whether the modules the server must not import (they hook into the shell) are still
+# unimported, and a figure shown by the inline backend.
 PROBE_CELLS = [
     "import os, sys\n"
-    "print(sorted(m for m in ('thandle', 'matplotlib.pyplot') if m in sys.modules))\n"
+    "print(sorted(m for m in ('thandle.plotting', 'matplotlib.pyplot') if m in sys.modules))\n"
     "print(os.getsid(0) == os.getpid(), os.path.basename(os.getcwd()))\n"
     "print(sys.path)\n"
     "print(os.environ['MPLBACKEND'])",
@@ -93,7 +93,8 @@ def test_a_forked_kernel_shows_what_a_fresh_kernel_shows(tmp_path):
     # Twice from the same server: the second fork starts from the same state as the first.
     assert forked[0]["outputs"] == forked[1]["outputs"] == fresh["outputs"]
     first, figure, handle = fresh["outputs"]
-    # Neither thandle nor pyplot was imported before the first cell (both hook into the shell).
+    # Neither thandle.plotting nor pyplot was imported before the first cell (both hook
+    # into the shell).
     said = first["stdout"].splitlines()
     assert (
         said[:2] == ["[]", "True chapter-folder"] and said[3] == "module://matplotlib_inline.backend_inline"
@@ -102,6 +103,35 @@ def test_a_forked_kernel_shows_what_a_fresh_kernel_shows(tmp_path):
     assert figure == {"stdout": "3.141593\n", "shown": [["image/png", "text/plain"]]}, figure
     assert handle == {"stdout": "2\n", "shown": []}
     assert results["server_pid"] is not None
+
+
+def test_a_forked_kernel_inherits_the_shared_results(tmp_path):
+    # How many results each cached function holds when the first cell runs: none in a
+    # fresh kernel, the server's one in a forked kernel; the values are the same.
+    results = _run(
+        tmp_path,
+        [
+            "from thandle import boundaries, symbolic\n"
+            "print(symbolic._table.cache_info().currsize,"
+            " symbolic._evaluated.cache_info().currsize, boundaries._asymptote.cache_info().currsize)\n"
+            "print(symbolic.ratio_moments(), boundaries.boundary_asymptote()['slope'])"
+        ],
+    )
+    fresh, forked = results["False"][0]["outputs"][0]["stdout"], results["True"][0]["outputs"][0]["stdout"]
+    assert fresh.splitlines()[0] == "0 0 0" and forked.splitlines()[0] == "1 1 1", (fresh, forked)
+    assert fresh.splitlines()[1] == forked.splitlines()[1]
+
+
+def test_the_server_refuses_to_import_what_hooks_into_a_shell():
+    script = (
+        f"import sys; sys.path.insert(0, {str(TOOLS)!r})\n"
+        "import kernel_forkserver\n"
+        "kernel_forkserver._compute_shared_results(('thandle.plotting.style:_display_figures_in_notebooks',))\n"
+    )
+    done = subprocess.run(
+        [sys.executable, "-c", script], capture_output=True, text=True, cwd=ROOT, check=False
+    )
+    assert done.returncode == 1 and "must be imported inside a kernel" in done.stderr, done.stderr[-2000:]
 
 
 def test_a_failing_cell_is_reported_by_a_forked_kernel(tmp_path):

@@ -1,0 +1,58 @@
+"""tools/execute_chapters.py: what it stores of a cell's printed text."""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import nbformat
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "tools"))
+
+from execute_chapters import merge_stream_chunks  # noqa: E402
+from myst_nb.core.utils import coalesce_streams  # noqa: E402
+
+
+def _cell(*outputs):
+    notebook = nbformat.v4.new_notebook()
+    notebook.cells = [nbformat.v4.new_code_cell("print()")]
+    notebook.cells[0].outputs = [nbformat.from_dict(output) for output in outputs]
+    return notebook
+
+
+def _stream(text, name="stdout"):
+    return {"output_type": "stream", "name": name, "text": text}
+
+
+FIGURE = {"output_type": "display_data", "data": {"text/plain": "<Figure>"}, "metadata": {}}
+
+
+def test_a_print_split_from_its_newline_reaches_the_page_as_printed():
+    notebook = _cell(_stream("a: True"), _stream("\nb: True\n"))
+    # Unmerged, myst-nb's nb_merge_streams makes a blank line of the split.
+    assert coalesce_streams([dict(o) for o in notebook.cells[0].outputs])[0]["text"] == "a: True\n\nb: True\n"
+    merge_stream_chunks(notebook)
+    outputs = notebook.cells[0].outputs
+    assert [o["text"] for o in outputs] == ["a: True\nb: True\n"]
+    assert coalesce_streams(outputs)[0]["text"] == "a: True\nb: True\n"
+
+
+def test_each_run_of_streams_is_joined_per_stream_and_other_outputs_keep_their_place():
+    notebook = _cell(
+        _stream("one "), _stream("warning\n", "stderr"), _stream("line\n"), FIGURE, _stream("after\n")
+    )
+    merge_stream_chunks(notebook)
+    outputs = notebook.cells[0].outputs
+    assert [(o["output_type"], o.get("name"), o.get("text")) for o in outputs] == [
+        ("stream", "stdout", "one line\n"),
+        ("stream", "stderr", "warning\n"),
+        ("display_data", None, None),
+        ("stream", "stdout", "after\n"),
+    ]
+
+
+def test_cells_without_outputs_are_left_alone():
+    notebook = nbformat.v4.new_notebook()
+    notebook.cells = [nbformat.v4.new_markdown_cell("text"), nbformat.v4.new_code_cell("x = 1")]
+    merge_stream_chunks(notebook)
+    assert "outputs" not in notebook.cells[0] and notebook.cells[1].outputs == []
