@@ -22,6 +22,11 @@
 - pybtex looks its plugins up by scanning the entry points of every installed
   distribution, once per lookup: sphinxcontrib-bibtex makes 66 lookups per build, 0.7 s
   of the main process. :func:`_remember_pybtex_plugins` scans once per (group, name).
+- autodoc reads each documented function's source (``inspect.getsource``, then parses it)
+  to look for PEP 484 type comments, for autodoc and again for autosummary. The package
+  has no type comments and the pages show no annotations (``autodoc_typehints: none``),
+  so :func:`_skip_type_comments` disconnects that reader; the pages are byte for byte
+  the same.
 """
 
 from __future__ import annotations
@@ -113,8 +118,22 @@ def _remember_pybtex_plugins() -> None:
     pybtex.plugin.entry_points = entry_points
 
 
+#: The listener of sphinx.ext.autodoc.type_comment (Sphinx 7.4), which autodoc always loads.
+TYPE_COMMENT_READER = ("autodoc-before-process-signature", "sphinx.ext.autodoc.type_comment")
+
+
+def _skip_type_comments(app) -> None:
+    event, module = TYPE_COMMENT_READER
+    if getattr(app.config, "autodoc_typehints", None) != "none":
+        return  # no autodoc, or annotations are shown: a type comment may be what they show
+    for listener in list(app.events.listeners.get(event, [])):
+        if getattr(listener.handler, "__module__", "") == module:
+            app.disconnect(listener.id)
+
+
 def setup(app):
     _remember_pybtex_plugins()
+    app.connect("builder-inited", _skip_type_comments)
     # After myst-nb's own html-page-context handler, which adds the per-page scripts.
     app.connect("html-page-context", _fix_page, priority=900)
     app.connect("builder-inited", _declare_parallel_safe)

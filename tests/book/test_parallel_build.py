@@ -119,3 +119,17 @@ def test_the_build_ends_with_the_status_of_the_build(tmp_path, page, status):
     assert done.returncode == status, done.stdout[-2000:] + done.stderr[-2000:]
     if status == 0:
         assert (tmp_path / "_build" / "html" / "index.html").is_file()
+
+
+@pytest.mark.parametrize(("typehints", "kept"), [("none", False), ("signature", True)])
+def test_the_type_comment_reader_is_dropped_only_where_no_annotation_is_shown(tmp_path, typehints, kept):
+    from sphinx.application import Sphinx
+
+    (tmp_path / "conf.py").write_text(
+        f"extensions = ['sphinx.ext.autodoc', 'book_fixes']\nautodoc_typehints = {typehints!r}\n"
+    )
+    (tmp_path / "index.rst").write_text("Title\n=====\n")
+    app = Sphinx(tmp_path, tmp_path, tmp_path / "_out", tmp_path / "_doctrees", "html", status=None)
+    event, module = book_fixes.TYPE_COMMENT_READER
+    modules = [listener.handler.__module__ for listener in app.events.listeners.get(event, [])]
+    assert (module in modules) == kept, modules
