@@ -168,11 +168,13 @@ def test_exact_thandle_near_intermediate_axis():
     Tolerance 2e-7 of |omega0| over ten periods, not 1e-7: this motion lies close
     to the separatrix (1 - m = 5.7e-7), where the period 4K(m)/lam ~ 2 ln(4/sqrt(1-m))/lam
     changes with the invariants as d(period)/period ~ -(delta T/T)/(2(1-m) K). The
-    numerical reference's own invariant errors (~1e-14 relative) are therefore
-    amplified about 1e6 times into its phase; the difference (measured 4.2e-8) comes
-    from the reference, not the exact solution: it does not shrink when the DOP853
-    tolerances are tightened (1e-10 ... 3e-14 give 2.4e-8 ... 5.8e-8), and over the
-    first period, before it accumulates, the agreement is 1e-9 (checked below).
+    numerical reference's own invariant errors (3e-12 relative at rtol 1e-12) are
+    therefore amplified into its phase; the difference (measured 1.5e-8 ... 1.1e-7)
+    comes from the reference, not the exact solution: it does not shrink when the
+    DOP853 tolerances are tightened (rtol 1e-10 ... 3e-14), and it depends on the
+    processor's round-off. Over the first period, before it accumulates, the agreement
+    is 5e-9 (measured 1.8e-10 ... 2.1e-9 over those tolerances; 1.5e-9 at the ones
+    used here on an AMD EPYC, under 1e-9 on the machine first measured).
     """
     moments = thandle_moments()
     omega0 = np.array([1e-3, 1.0, 1e-3])
@@ -183,7 +185,7 @@ def test_exact_thandle_near_intermediate_axis():
     scale = np.linalg.norm(omega0)
     assert max_error(exact, numeric, scale) < 2e-7
     first = t <= period
-    assert max_error(exact[first], numeric[first], scale) < 1e-9
+    assert max_error(exact[first], numeric[first], scale) < 5e-9
     # the flip really happens: omega_2 reverses sign once per half period
     assert exact[:, 1].min() < -0.99 and exact[:, 1].max() > 0.99
 
