@@ -35,15 +35,37 @@ PROBE_CELLS = [
     "from thandle import THandle\nprint(THandle(1.0, 3.0, 1.0, 4.0).intermediate_axis())",
 ]
 
+# Each probe notebook, executed in one new Python: by a fresh kernel, then by kernels
+# forked from one server (twice for the first, to see that a second fork starts from the
+# same state as the first).
+PROBES = {
+    "shows": PROBE_CELLS,
+    "inherits": [
+        # How many results each cached function holds when the first cell runs: none in a
+        # fresh kernel, the server's one in a forked kernel; the values are the same.
+        "from thandle import boundaries, symbolic\n"
+        "print(symbolic._table.cache_info().currsize,"
+        " symbolic._evaluated.cache_info().currsize, boundaries._asymptote.cache_info().currsize)\n"
+        "print(symbolic.ratio_moments(), boundaries.boundary_asymptote()['slope'])"
+    ],
+    "fails": ["x = 1", "raise ValueError('the probe fails here')"],
+}
+FORKS = {"shows": 2, "inherits": 1, "fails": 1}
+
 RUNNER = """
 import json, sys
 sys.path.insert(0, {tools!r})
 import execute_chapters
 results = {{}}
-for fork in (False, True, True):
-    outcome = execute_chapters.execute_one({path!r}, {cwd!r}, 120, False, fork=fork)
+probes = json.loads({probes!r})
+# every fresh run first: the first forked run replaces jupyter_client's launcher for good
+runs = [(name, False) for name in probes] + [(name, True) for name, (_, _, forks) in probes.items()
+                                             for _ in range(forks)]
+for name, fork in runs:
+    path, cwd, _ = probes[name]
+    outcome = execute_chapters.execute_one(path, cwd, 120, False, fork=fork)
     cells = [] if outcome["notebook"] is None else outcome["notebook"].cells
-    results.setdefault(str(fork), []).append({{
+    results.setdefault(name, {{}}).setdefault(str(fork), []).append({{
         "error": outcome["error"],
         # per cell: the printed text, joined (the kernel may send one print as several
         # stream messages, as the book's determinism probe also allows), and the MIME
@@ -60,9 +82,8 @@ print(json.dumps(results))
 """
 
 
-def _probe_notebook(tmp_path, cells) -> Path:
-    folder = tmp_path / "chapter-folder"
-    folder.mkdir()
+def _probe_notebook(folder: Path, cells) -> Path:
+    folder.mkdir(parents=True)
     notebook = nbformat.v4.new_notebook()
     notebook.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3", "language": "python"}
     notebook.cells = [nbformat.v4.new_code_cell(source) for source in cells]
@@ -71,10 +92,10 @@ def _probe_notebook(tmp_path, cells) -> Path:
     return path
 
 
-def _run_script(template, path: Path):
-    """Run ``template`` (filled with the tools folder, ``path`` and its folder) in a new
-    Python; return the JSON of its last printed line."""
-    script = template.format(tools=str(TOOLS), path=str(path), cwd=str(path.parent))
+def _run_script(template, path: Path, **fields):
+    """Run ``template`` (filled with the tools folder, ``path``, its folder and ``fields``)
+    in a new Python; return the JSON of its last printed line."""
+    script = template.format(tools=str(TOOLS), path=str(path), cwd=str(path.parent), **fields)
     done = subprocess.run(
         [sys.executable, "-c", script], capture_output=True, text=True, timeout=300, cwd=ROOT, check=False
     )
@@ -82,12 +103,20 @@ def _run_script(template, path: Path):
     return json.loads(done.stdout.strip().splitlines()[-1])
 
 
-def _run(tmp_path, cells):
-    return _run_script(RUNNER, _probe_notebook(tmp_path, cells))
+@pytest.fixture(scope="module")
+def probe_runs(tmp_path_factory):
+    """The runs of every notebook of :data:`PROBES`, by name; one server forks them all
+    (one new Python and one server for the three tests below, not one each)."""
+    base = tmp_path_factory.mktemp("probes")
+    probes = {}
+    for name, cells in PROBES.items():
+        path = _probe_notebook(base / name / "chapter-folder", cells)
+        probes[name] = (str(path), str(path.parent), FORKS[name])
+    return _run_script(RUNNER, base, probes=json.dumps(probes))
 
 
-def test_a_forked_kernel_shows_what_a_fresh_kernel_shows(tmp_path):
-    results = _run(tmp_path, PROBE_CELLS)
+def test_a_forked_kernel_shows_what_a_fresh_kernel_shows(probe_runs):
+    results = probe_runs["shows"]
     fresh, forked = results["False"][0], results["True"]
     assert fresh["error"] is None and all(run["error"] is None for run in forked)
     # Twice from the same server: the second fork starts from the same state as the first.
@@ -102,21 +131,11 @@ def test_a_forked_kernel_shows_what_a_fresh_kernel_shows(tmp_path):
     assert str(TOOLS) not in said[2]  # the server's own folder is not on the kernel's path
     assert figure == {"stdout": "3.141593\n", "shown": [["image/png", "text/plain"]]}, figure
     assert handle == {"stdout": "2\n", "shown": []}
-    assert results["server_pid"] is not None
+    assert probe_runs["server_pid"] is not None
 
 
-def test_a_forked_kernel_inherits_the_shared_results(tmp_path):
-    # How many results each cached function holds when the first cell runs: none in a
-    # fresh kernel, the server's one in a forked kernel; the values are the same.
-    results = _run(
-        tmp_path,
-        [
-            "from thandle import boundaries, symbolic\n"
-            "print(symbolic._table.cache_info().currsize,"
-            " symbolic._evaluated.cache_info().currsize, boundaries._asymptote.cache_info().currsize)\n"
-            "print(symbolic.ratio_moments(), boundaries.boundary_asymptote()['slope'])"
-        ],
-    )
+def test_a_forked_kernel_inherits_the_shared_results(probe_runs):
+    results = probe_runs["inherits"]
     fresh, forked = results["False"][0]["outputs"][0]["stdout"], results["True"][0]["outputs"][0]["stdout"]
     assert fresh.splitlines()[0] == "0 0 0" and forked.splitlines()[0] == "1 1 1", (fresh, forked)
     assert fresh.splitlines()[1] == forked.splitlines()[1]
@@ -134,8 +153,8 @@ def test_the_server_refuses_to_import_what_hooks_into_a_shell():
     assert done.returncode == 1 and "must be imported inside a kernel" in done.stderr, done.stderr[-2000:]
 
 
-def test_a_failing_cell_is_reported_by_a_forked_kernel(tmp_path):
-    results = _run(tmp_path, ["x = 1", "raise ValueError('the probe fails here')"])
+def test_a_failing_cell_is_reported_by_a_forked_kernel(probe_runs):
+    results = probe_runs["fails"]
     for run in (results["False"][0], *results["True"]):
         assert run["error"] is not None and "the probe fails here" in run["error"]
 
@@ -192,7 +211,8 @@ print(json.dumps({{"server": server.process.pid, "parents": [int(s.split()[0]) f
 
 def test_the_cache_fills_workers_share_one_server(tmp_path):
     """execute_chapters starts one server and its pool's workers fork every kernel from it."""
-    result = _run_script(SHARED_RUNNER, _probe_notebook(tmp_path, ["import os\nprint(os.getppid())"]))
+    notebook = _probe_notebook(tmp_path / "chapter-folder", ["import os\nprint(os.getppid())"])
+    result = _run_script(SHARED_RUNNER, notebook)
     assert result["parents"] == [result["server"]] * 3
 
 
