@@ -27,9 +27,17 @@
   has no type comments and the pages show no annotations (``autodoc_typehints: none``),
   so :func:`_skip_type_comments` disconnects that reader; the pages are byte for byte
   the same.
+- Every page's sidebar is a titles-only table of contents of the whole book, which
+  Sphinx makes by copying each document's entire table of contents (every section, and
+  on the API pages every function) and then deleting all but the title and the
+  toctrees in it, once per page: about a tenth of a build's processor time.
+  :func:`_titles_only_from_cut_tocs` gives that step tables of contents already cut to
+  what it keeps; the pages are byte for byte the same.
 """
 
 from __future__ import annotations
+
+import functools
 
 
 def _fix_page(app, pagename, templatename, context, doctree) -> None:
@@ -131,8 +139,71 @@ def _skip_type_comments(app) -> None:
             app.disconnect(listener.id)
 
 
+def _cut_to_toctrees(node):
+    """A copy of ``node`` (a table of contents) with only the branches that hold a toctree,
+    or None if it holds none. The top entries keep their title (their first child)."""
+    from sphinx import addnodes
+
+    if isinstance(node, addnodes.toctree):
+        return node.deepcopy()
+    kept = [cut for child in node.children if (cut := _cut_to_toctrees(child)) is not None]
+    if not kept:
+        return None
+    copy = node.copy()
+    copy.extend(kept)
+    return copy
+
+
+def _cut_toc(toc):
+    """``toc`` with each top-level entry cut to its title and the branches to its toctrees:
+    all that a titles-only toctree keeps of it."""
+    copy = toc.copy()
+    for entry in toc.children:
+        cut = entry.copy()
+        cut.extend(child.deepcopy() for child in entry.children[:1])
+        cut.extend(kept for child in entry.children[1:] if (kept := _cut_to_toctrees(child)) is not None)
+        copy.append(cut)
+    return copy
+
+
+#: Cut tables of contents per environment (a build's :class:`BuildEnvironment`), made
+#: once after reading, before the pages are written (and inherited by the writers).
+_CUT_TOCS: dict[int, dict] = {}
+
+
+def _cut_every_toc(app, env) -> None:
+    _CUT_TOCS.clear()
+    _CUT_TOCS[id(env)] = {name: _cut_toc(toc) for name, toc in env.tocs.items()}
+
+
+def _titles_only_from_cut_tocs() -> None:
+    """Wrap Sphinx's ``_entries_from_toctree`` so that a titles-only call reads the cut tables
+    of contents: what it deletes from each copy is then not copied at all."""
+    from sphinx.environment.adapters import toctree
+
+    original = toctree._entries_from_toctree
+    if getattr(original, "reads_cut_tocs", False):
+        return
+
+    @functools.wraps(original)
+    def entries(env, prune, titles_only, *args, **kwargs):
+        cut = _CUT_TOCS.get(id(env))
+        if not titles_only or cut is None or kwargs.get("subtree") or env.tocs is cut:
+            return original(env, prune, titles_only, *args, **kwargs)
+        full, env.tocs = env.tocs, cut
+        try:
+            return original(env, prune, titles_only, *args, **kwargs)
+        finally:
+            env.tocs = full
+
+    entries.reads_cut_tocs = True
+    toctree._entries_from_toctree = entries
+
+
 def setup(app):
     _remember_pybtex_plugins()
+    _titles_only_from_cut_tocs()
+    app.connect("env-updated", _cut_every_toc)
     app.connect("builder-inited", _skip_type_comments)
     # After myst-nb's own html-page-context handler, which adds the per-page scripts.
     app.connect("html-page-context", _fix_page, priority=900)

@@ -133,3 +133,47 @@ def test_the_type_comment_reader_is_dropped_only_where_no_annotation_is_shown(tm
     event, module = book_fixes.TYPE_COMMENT_READER
     modules = [listener.handler.__module__ for listener in app.events.listeners.get(event, [])]
     assert (module in modules) == kept, modules
+
+
+TOC_PAGES = {
+    "index.rst": "Book\n====\n\n.. toctree::\n   :hidden:\n\n   a\n   b\n",
+    "a.rst": "Page A\n======\n\nPart one\n--------\n\nPart two\n--------\n\nDeeper\n~~~~~~\n\n"
+    ".. toctree::\n\n   c\n",
+    "b.rst": "Page B\n======\n\n" + "".join(f"Section {i}\n----------\n\ntext\n\n" for i in range(5)),
+    "c.rst": "Page C\n======\n\nInside C\n--------\n",
+}
+
+
+def test_titles_only_tables_of_contents_are_the_same_from_the_cut_tocs(tmp_path):
+    """The sidebar's titles-only toctree, for every page, collapsed or not, at any depth, is the
+    same when read from the cut tables of contents as from Sphinx's own (which it copies in full)."""
+    from sphinx import addnodes
+    from sphinx.application import Sphinx
+    from sphinx.environment.adapters.toctree import global_toctree_for_doc
+
+    (tmp_path / "conf.py").write_text("extensions = ['book_fixes']\n")
+    for name, text in TOC_PAGES.items():
+        (tmp_path / name).write_text(text)
+    app = Sphinx(tmp_path, tmp_path, tmp_path / "_out", tmp_path / "_doctrees", "html", status=None)
+    app.build()
+    env, builder = app.env, app.builder
+    cut = book_fixes._CUT_TOCS[id(env)]
+    # the cut toc of B keeps its title only; A's keeps its title and the toctree in a subsection
+    assert cut["b"].astext() == "Page B" and "Section 1" in env.tocs["b"].astext()
+    assert cut["a"].astext().strip() == "Page A" and len(list(cut["a"].findall(addnodes.toctree))) == 1
+
+    def sidebars():
+        shown = {}
+        for page in sorted(env.found_docs):
+            for collapse in (False, True):
+                for depth in (0, 1, 2, 4):
+                    tree = global_toctree_for_doc(
+                        env, page, builder, collapse=collapse, maxdepth=depth, titles_only=True
+                    )
+                    shown[page, collapse, depth] = builder.render_partial(tree)["fragment"]
+        return shown
+
+    from_cut = sidebars()
+    book_fixes._CUT_TOCS.clear()  # Sphinx's own path
+    assert from_cut == sidebars()
+    assert "Page C" in from_cut["c", False, 0] and "Section 1" not in from_cut["b", False, 4]
