@@ -140,8 +140,8 @@ def _skip_type_comments(app) -> None:
 
 
 def _cut_to_toctrees(node):
-    """A copy of ``node`` (a table of contents) with only the branches that hold a toctree,
-    or None if it holds none. The top entries keep their title (their first child)."""
+    """A copy of ``node`` (part of a table of contents) with only the branches that hold a
+    toctree, or None if it holds none."""
     from sphinx import addnodes
 
     if isinstance(node, addnodes.toctree):
@@ -188,7 +188,7 @@ def _titles_only_from_cut_tocs() -> None:
     @functools.wraps(original)
     def entries(env, prune, titles_only, *args, **kwargs):
         cut = _CUT_TOCS.get(id(env))
-        if not titles_only or cut is None or kwargs.get("subtree") or env.tocs is cut:
+        if not titles_only or cut is None:
             return original(env, prune, titles_only, *args, **kwargs)
         full, env.tocs = env.tocs, cut
         try:

@@ -35,22 +35,24 @@ PROBE_CELLS = [
     "from thandle import THandle\nprint(THandle(1.0, 3.0, 1.0, 4.0).intermediate_axis())",
 ]
 
-# Each probe notebook, executed in one new Python: by a fresh kernel, then by kernels
-# forked from one server (twice for the first, to see that a second fork starts from the
-# same state as the first).
+# Each probe notebook (its cells, and how many forked runs), executed in one new Python:
+# by a fresh kernel, then by kernels forked from one server (twice for the first, to see
+# that a second fork starts from the same state as the first).
 PROBES = {
-    "shows": PROBE_CELLS,
-    "inherits": [
-        # How many results each cached function holds when the first cell runs: none in a
-        # fresh kernel, the server's one in a forked kernel; the values are the same.
-        "from thandle import boundaries, symbolic\n"
-        "print(symbolic._table.cache_info().currsize,"
-        " symbolic._evaluated.cache_info().currsize, boundaries._asymptote.cache_info().currsize)\n"
-        "print(symbolic.ratio_moments(), boundaries.boundary_asymptote()['slope'])"
-    ],
-    "fails": ["x = 1", "raise ValueError('the probe fails here')"],
+    "shows": (PROBE_CELLS, 2),
+    "inherits": (
+        [
+            # How many results each cached function holds when the first cell runs: none in
+            # a fresh kernel, the server's one in a forked kernel; the values are the same.
+            "from thandle import boundaries, symbolic\n"
+            "print(symbolic._table.cache_info().currsize,"
+            " symbolic._evaluated.cache_info().currsize, boundaries._asymptote.cache_info().currsize)\n"
+            "print(symbolic.ratio_moments(), boundaries.boundary_asymptote()['slope'])"
+        ],
+        1,
+    ),
+    "fails": (["x = 1", "raise ValueError('the probe fails here')"], 1),
 }
-FORKS = {"shows": 2, "inherits": 1, "fails": 1}
 
 RUNNER = """
 import json, sys
@@ -59,8 +61,8 @@ import execute_chapters
 results = {{}}
 probes = json.loads({probes!r})
 # every fresh run first: the first forked run replaces jupyter_client's launcher for good
-runs = [(name, False) for name in probes] + [(name, True) for name, (_, _, forks) in probes.items()
-                                             for _ in range(forks)]
+runs = [(name, False) for name in probes]
+runs += [(name, True) for name, (_, _, forks) in probes.items() for _ in range(forks)]
 for name, fork in runs:
     path, cwd, _ = probes[name]
     outcome = execute_chapters.execute_one(path, cwd, 120, False, fork=fork)
@@ -109,9 +111,9 @@ def probe_runs(tmp_path_factory):
     (one new Python and one server for the three tests below, not one each)."""
     base = tmp_path_factory.mktemp("probes")
     probes = {}
-    for name, cells in PROBES.items():
+    for name, (cells, forks) in PROBES.items():
         path = _probe_notebook(base / name / "chapter-folder", cells)
-        probes[name] = (str(path), str(path.parent), FORKS[name])
+        probes[name] = (str(path), str(path.parent), forks)
     return _run_script(RUNNER, base, probes=json.dumps(probes))
 
 
