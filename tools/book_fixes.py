@@ -33,6 +33,13 @@
   toctrees in it, once per page: about a tenth of a build's processor time.
   :func:`_titles_only_from_cut_tocs` gives that step tables of contents already cut to
   what it keeps; the pages are byte for byte the same.
+- sphinx-exercise keeps every exercise and solution node in the environment (its
+  registry, for numbering and the solutions' titles): each exercise as a deep copy that
+  still names its page's document as its own, each solution as the node in the page
+  itself. Pickling the environment, which every read worker does to send it back and the
+  build does to save it, then pickled each such page whole: 13.5 of the environment's
+  14.8 MB. :func:`_detach_exercise_copies` keeps copies that belong to no document;
+  nothing reads their document or parent, and the pages are byte for byte the same.
 """
 
 from __future__ import annotations
@@ -104,6 +111,15 @@ def _adopt_stray_nodes(app, doctree) -> None:
     for node in doctree.findall(nodes.Node):
         if getattr(node, "_document", None) not in (None, doctree):
             node._document = doctree
+
+
+def _detach_exercise_copies(app, doctree) -> None:
+    registry = getattr(app.env, "sphinx_exercise_registry", {})
+    for entry in registry.values():
+        if entry["docname"] == app.env.docname:
+            entry["node"] = copy = entry["node"].deepcopy()
+            for node in copy.findall():
+                node._document = None
 
 
 def _remember_pybtex_plugins() -> None:
@@ -210,4 +226,5 @@ def setup(app):
     app.connect("builder-inited", _declare_parallel_safe)
     # Last of the doctree-read handlers, just before Sphinx pickles the doctree.
     app.connect("doctree-read", _adopt_stray_nodes, priority=900)
+    app.connect("doctree-read", _detach_exercise_copies)
     return {"parallel_read_safe": True, "parallel_write_safe": True}

@@ -218,6 +218,18 @@ def main(argv: list[str] | None = None) -> int:
         # One server for all workers; it imports the libraries while the stale chapters
         # are found (and is closed unused if there are none).
         server = start_server(wait=False)
+    try:
+        return _fill(args, config, server)
+    finally:
+        # Now, not when this process exits: under `make book` that is build_book.py,
+        # which waits for Sphinx, and an unused server would import the libraries and
+        # compute its shared results (about 4 s of a core) beside a warm build's Sphinx.
+        if server is not None:
+            server.close()
+
+
+def _fill(args, config: dict, server) -> int:
+    """Execute and cache the stale chapters of ``args`` (kernels forked from ``server``)."""
     chapters = [Path(c).resolve() for c in args.chapters] or toc_notebooks()
     deps = book_dependencies(chapters)
     old = json.loads(DEPS_FILE.read_text()) if DEPS_FILE.is_file() else {}

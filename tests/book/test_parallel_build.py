@@ -77,6 +77,59 @@ def test_nodes_parsed_in_a_scratch_document_are_adopted_by_the_page():
     assert page.astext().startswith("A page.") and "emphasis" in page.astext()
 
 
+def _page_with_exercise():
+    """A page whose registry holds what sphinx-exercise's directives store: the exercise
+    as a deep copy that names the page's document, the solution as the node in the page."""
+    from docutils import nodes
+    from sphinx_exercise.nodes import exercise_enumerable_node, solution_node
+
+    page = _parsed("A long paragraph that only the page holds. " * 200)
+    exercise, solution = exercise_enumerable_node(), solution_node()
+    page += [exercise, solution]
+    exercise += nodes.paragraph("", "Spin it ", nodes.emphasis("", "faster"), nodes.Text("."))
+    solution += nodes.paragraph("", "It flips ", nodes.emphasis("", "sooner"), nodes.Text("."))
+    registry = {
+        "ex": {"type": "exercise", "docname": "chapter", "node": exercise.deepcopy()},
+        "sol": {"type": "solution", "docname": "chapter", "node": solution},
+        "other": {"type": "exercise", "docname": "elsewhere", "node": solution},
+    }
+    app = SimpleNamespace(env=SimpleNamespace(docname="chapter", sphinx_exercise_registry=registry))
+    return page, registry, app, solution
+
+
+def test_the_exercise_registry_keeps_copies_that_belong_to_no_page():
+    import pickle
+
+    page, registry, app, solution = _page_with_exercise()
+    page_size = len(pickle.dumps(page))
+    assert all(len(pickle.dumps(registry[k]["node"])) >= page_size for k in ("ex", "sol"))
+    book_fixes._detach_exercise_copies(app, page)
+    for key, text in (("ex", "Spin it faster."), ("sol", "It flips sooner.")):
+        node = registry[key]["node"]
+        assert node.parent is None and all(n.document is None for n in node.findall())
+        assert node.astext() == text
+        assert len(pickle.dumps(node)) < page_size / 20
+    # the page keeps its own nodes, and another page's entries are left to that page
+    assert solution.parent is page and solution.document is page
+    assert registry["other"]["node"] is solution
+
+
+def test_the_built_environment_holds_no_page_in_its_exercise_registry():
+    """Each entry of the saved environment's registry pickles small (the chapters'
+    pages pickle to 0.1-3 MB each), and the registry is all there."""
+    import pickle
+
+    saved = ROOT / "_build" / ".doctrees" / "environment.pickle"
+    if not saved.is_file():
+        pytest.skip("the book has not been built (make book)")
+    with saved.open("rb") as file:
+        env = pickle.load(file)
+    registry = env.sphinx_exercise_registry
+    assert len(registry) > 100
+    sizes = {label: len(pickle.dumps(entry)) for label, entry in registry.items()}
+    assert max(sizes.values()) < 50_000, max(sizes.items(), key=lambda item: item[1])
+
+
 def test_pybtex_plugins_are_found_with_one_scan_per_lookup(monkeypatch):
     import pybtex.plugin
 
