@@ -13,6 +13,11 @@ JOBS   ?= 2
 # shutdown waiting on messages, and Sphinx's main process resolves each page alone
 # before a worker writes it; the extra process fills the core each leaves idle.
 BUILD_JOBS ?= $(shell expr $(JOBS) + 1)
+# Python keeps the bytecode of thandle, tools and tests in __pycache__ (ignored by git)
+# even where the environment asks it not to: with PYTHONDONTWRITEBYTECODE set, every
+# pytest worker compiled the test modules and rewrote their asserts again on every run
+# (collection 10.5 s instead of 8 s per process), and every kernel compiled thandle.
+unexport PYTHONDONTWRITEBYTECODE
 
 .PHONY: book check lint pdf test lab explorer bench binder-check clean venv
 
