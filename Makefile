@@ -16,7 +16,7 @@ BUILD_JOBS ?= $(shell expr $(JOBS) + 1)
 # Python keeps the bytecode of thandle, tools and tests in __pycache__ (ignored by git)
 # even where the environment asks it not to: with PYTHONDONTWRITEBYTECODE set, every
 # pytest worker compiled the test modules and rewrote their asserts again on every run
-# (collection 10.5 s instead of 8 s per process), and every kernel compiled thandle.
+# (collection 7.0-7.3 s instead of 5.7-6.0 s per process), and every kernel compiled thandle.
 unexport PYTHONDONTWRITEBYTECODE
 
 .PHONY: book check lint pdf test lab explorer bench binder-check clean venv
