@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import atexit
 import functools
+import gc
 import os
 import sys
 from pathlib import Path
@@ -20,6 +21,12 @@ def main(argv: list[str]) -> int:
     if not argv or not argv[0].isdigit() or int(argv[0]) < 1:
         print("usage: jupyter_book_jobs.py JOBS <jupyter-book arguments>", file=sys.stderr)
         return 2
+    # No cyclic garbage collection in the build: Sphinx's main process and its workers
+    # (forked, they inherit this) keep every doctree and the environment to the end, so
+    # a collection frees little and walks them all, again and again. Sphinx with a full
+    # execution cache took 16.2-17.1 s with the collector and 12.7-13.4 s without; the
+    # largest process grew from 320 to 400 MB. The process ends with os._exit (below).
+    gc.disable()
     sys.path.insert(0, str(Path(__file__).resolve().parent))
     from lean_imports import skip_unused_format_grammar
 

@@ -31,6 +31,7 @@ child's pid.
 from __future__ import annotations
 
 import contextlib
+import gc
 import json
 import multiprocessing.util
 import os
@@ -92,6 +93,10 @@ INLINE_BACKEND = "module://matplotlib_inline.backend_inline"
 
 
 def _serve() -> None:
+    # The collector would only walk the libraries' objects, which live as long as the
+    # server and its kernels: off while the server imports (0.2 s of its start), and
+    # what it holds is frozen before the first fork (see below).
+    gc.disable()
     os.environ.setdefault("MPLBACKEND", INLINE_BACKEND)
     # debugpy warns on import that Python's frozen modules may hide breakpoints; the
     # kernels' environment is their own (see _become_kernel), so this stays here.
@@ -106,6 +111,10 @@ def _serve() -> None:
     for name in PRELOAD:
         importlib.import_module(name)
     _compute_shared_results()
+    # Frozen objects are left out of every collection, in the kernels too. Without this,
+    # each of a kernel's full collections walked the whole inherited heap: the fill's
+    # kernels spent 3.6-3.9 s collecting in all, and 1.6 s with it.
+    gc.freeze()
     # Reap each kernel as it exits, so that its CPU time is counted as the server's (and,
     # through the server, its caller's, as `time make book` reports it).
     signal.signal(signal.SIGCHLD, _reap)
@@ -161,6 +170,7 @@ def _become_kernel(request: dict, ready: int) -> None:
     import runpy
 
     status = 1
+    gc.enable()  # the kernel collects its own garbage, as any Python would
     try:
         signal.signal(signal.SIGCHLD, signal.SIG_DFL)
         os.setsid()

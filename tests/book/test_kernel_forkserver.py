@@ -47,7 +47,10 @@ PROBES = {
             "from thandle import boundaries, symbolic\n"
             "print(symbolic._table.cache_info().currsize,"
             " symbolic._evaluated.cache_info().currsize, boundaries._asymptote.cache_info().currsize)\n"
-            "print(symbolic.ratio_moments(), boundaries.boundary_asymptote()['slope'])"
+            "print(symbolic.ratio_moments(), boundaries.boundary_asymptote()['slope'])\n"
+            # The collector runs in every kernel; in a forked one, it leaves the server's
+            # objects alone (frozen before the fork).
+            "import gc\nprint(gc.isenabled(), gc.get_freeze_count() > 0)"
         ],
         1,
     ),
@@ -141,6 +144,7 @@ def test_a_forked_kernel_inherits_the_shared_results(probe_runs):
     fresh, forked = results["False"][0]["outputs"][0]["stdout"], results["True"][0]["outputs"][0]["stdout"]
     assert fresh.splitlines()[0] == "0 0 0" and forked.splitlines()[0] == "1 1 1", (fresh, forked)
     assert fresh.splitlines()[1] == forked.splitlines()[1]
+    assert fresh.splitlines()[2] == "True False" and forked.splitlines()[2] == "True True", (fresh, forked)
 
 
 def test_the_server_refuses_to_import_what_hooks_into_a_shell():
