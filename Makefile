@@ -55,11 +55,13 @@ book: $(STAMP) $(ASSETS) $(EXPLORER_DATA)
 # The whole book as one PDF (Jupyter Book's LaTeX builder, XeLaTeX; needs Debian's TeX
 # Live, see README), strict like the HTML. The chapters' executed outputs come from the
 # same cache as `make book`. The PDF is copied into the HTML site, where every page's
-# download button links it (from the next `make book` on).
+# download button links it (from the next `make book` on). Sphinx runs as `make book`'s
+# does (tools/jupyter_book_jobs.py), here with one process: without the garbage
+# collector, `make pdf` took 43-50 s instead of 54-62 s.
 pdf: $(STAMP) $(ASSETS) $(EXPLORER_DATA)
 	@mkdir -p _build $(HTML)
 	$(BIN)/python tools/execute_chapters.py --jobs $(BUILD_JOBS)
-	$(BIN)/jupyter-book build --builder pdflatex --warningiserror --nitpick --keep-going --quiet .
+	$(BIN)/python tools/jupyter_book_jobs.py 1 build --builder pdflatex --warningiserror --nitpick --keep-going --quiet .
 	cp _build/latex/thandle-book.pdf $(HTML)/thandle-book.pdf
 	@echo "The PDF: $(CURDIR)/$(HTML)/thandle-book.pdf"
 
