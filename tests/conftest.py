@@ -26,7 +26,7 @@ def pytest_collection_finish(session):
     # What collection imported and built (the libraries, the test modules, the
     # parametrized cases) lives to the end of the run: frozen, every later full
     # collection leaves it alone. The garbage collector's share of a worker's CPU in
-    # `make check` went from 5.0-5.4 s to 2.6-2.9 s (of about 40 s).
+    # `make check` went from 5.0-5.4 s to 2.5-2.9 s (of about 40 s).
     gc.freeze()
 
 

@@ -5,6 +5,8 @@ Jupyter Book 1's command line always builds with one Sphinx process; its own
 command with ``jobs=N`` (Sphinx's ``-j N``: pages are read and written by N processes).
 Every extension of the book is safe for that once ``tools/book_fixes.py`` has declared
 the three that say nothing; the pages come out byte for byte as from a serial build.
+The build runs without Python's cyclic garbage collector (see :func:`main`); `make pdf`
+runs its serial LaTeX build through here (``jupyter_book_jobs.py 1 ...``) for that alone.
 """
 
 from __future__ import annotations
