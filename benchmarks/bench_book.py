@@ -11,7 +11,8 @@ Issue 17's targets, each a median of 3 on a set-up checkout (venv and vendor/ pr
 
 Wall time is what the targets are about; the machine is shared, so each entry also
 records the CPU time of the command and its children (``resource``) and the load
-average before it ran, which compare better across a loaded machine.
+average before it ran, which compare better across a loaded machine, and the machine probe
+(:func:`timing.machine_probe_s`, a fixed Python loop) timed just before it.
 """
 
 from __future__ import annotations
@@ -24,7 +25,7 @@ import subprocess
 import sys
 import time
 
-from timing import ROOT, median_command
+from timing import ROOT, machine_probe_s, median_command
 
 PYTHON = str(ROOT / ".venv" / "bin" / "python")
 MAKE = ["make", "--no-print-directory"]
@@ -40,11 +41,12 @@ def _clean_everything() -> None:
 
 def timed_command(command, repeat: int = 3, before=None, after=None) -> dict:
     """Median wall and CPU (user + system of the children) seconds of ``command``."""
-    wall, cpu, load = [], [], []
+    wall, cpu, load, probe = [], [], [], []
     for run in range(repeat):
         if before:
             before(run)
         load.append(os.getloadavg()[0])
+        probe.append(machine_probe_s())
         usage = resource.getrusage(resource.RUSAGE_CHILDREN)
         start = time.perf_counter()
         try:
@@ -64,6 +66,7 @@ def timed_command(command, repeat: int = 3, before=None, after=None) -> dict:
         "cpu_median_s": statistics.median(cpu),
         "cpu_runs_s": cpu,
         "load_1min": load,
+        "machine_probe_s": probe,
     }
 
 
@@ -131,6 +134,7 @@ if __name__ == "__main__":
     for name, result in run(repeat=int(sys.argv[1]) if len(sys.argv) > 1 else 3).items():
         extra = (
             f"  cpu {result['cpu_median_s']:8.3f}  load {result['load_1min']}"
+            f"  probe {result['machine_probe_s']}"
             if "cpu_median_s" in result
             else ""
         )

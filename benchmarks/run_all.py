@@ -44,7 +44,11 @@ def print_results(group: str, results: dict) -> None:
     for name, value in results.items():
         label = f"{group}: {name}"
         if isinstance(value, dict) and "median_s" in value:
-            print(f"{label:70s} {format_seconds(value['median_s'])}")
+            extra = ""
+            if "cpu_median_s" in value:
+                probes = ", ".join(f"{p:.2f}" for p in value["machine_probe_s"])
+                extra = f"  (cpu {value['cpu_median_s']:.1f} s; machine probe {probes} s)"
+            print(f"{label:70s} {format_seconds(value['median_s'])}{extra}")
         elif isinstance(value, list) and value and isinstance(value[0], dict):
             print_table(label, value)
         elif isinstance(value, float) and name.endswith("_s"):

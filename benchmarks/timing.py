@@ -38,6 +38,25 @@ def print_results(results: Mapping[str, object], decimals: int = 2) -> None:
             print(f"{name:60s} {value}")
 
 
+def machine_probe_s(additions: int = 5_000_000) -> float:
+    """Wall seconds of a fixed pure-Python loop: how fast the machine is at this moment.
+
+    The shared machine's speed drifts by the hour (cold builds of the same code took
+    38.6 s in one hour and 54.2 s in another), so each timed build records the probe
+    beside its own time: a slow build with a slow probe is the machine, not the code.
+
+    Examples
+    --------
+    >>> 0 < machine_probe_s(1000) < 1
+    True
+    """
+    start = time.perf_counter()
+    total = 0
+    for i in range(additions):
+        total += i
+    return time.perf_counter() - start
+
+
 def median_command(command: Sequence[str], repeat: int = 3, before: Callable[[], None] | None = None) -> dict:
     """Wall time of a shell command, median of ``repeat`` runs; ``before`` runs untimed first."""
     runs = []
