@@ -131,11 +131,6 @@ def run(repeat: int = 3) -> dict:
 
 
 if __name__ == "__main__":
-    for name, result in run(repeat=int(sys.argv[1]) if len(sys.argv) > 1 else 3).items():
-        extra = (
-            f"  cpu {result['cpu_median_s']:8.3f}  load {result['load_1min']}"
-            f"  probe {result['machine_probe_s']}"
-            if "cpu_median_s" in result
-            else ""
-        )
-        print(f"{name:45s} {result['median_s']:8.3f}{extra}")
+    from run_all import print_results
+
+    print_results("bench_book", run(repeat=int(sys.argv[1]) if len(sys.argv) > 1 else 3))

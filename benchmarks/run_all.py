@@ -45,9 +45,10 @@ def print_results(group: str, results: dict) -> None:
         label = f"{group}: {name}"
         if isinstance(value, dict) and "median_s" in value:
             extra = ""
-            if "cpu_median_s" in value:
+            if "cpu_median_s" in value:  # a command timed by bench_book.timed_command
+                loads = ", ".join(f"{load:.1f}" for load in value["load_1min"])
                 probes = ", ".join(f"{p:.2f}" for p in value["machine_probe_s"])
-                extra = f"  (cpu {value['cpu_median_s']:.1f} s; machine probe {probes} s)"
+                extra = f"  (cpu {value['cpu_median_s']:.1f} s; load {loads}; machine probe {probes} s)"
             print(f"{label:70s} {format_seconds(value['median_s'])}{extra}")
         elif isinstance(value, list) and value and isinstance(value[0], dict):
             print_table(label, value)
