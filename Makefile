@@ -57,11 +57,14 @@ book: $(STAMP) $(ASSETS) $(EXPLORER_DATA)
 # same cache as `make book`. The PDF is copied into the HTML site, where every page's
 # download button links it (from the next `make book` on). Sphinx runs as `make book`'s
 # does (tools/jupyter_book_jobs.py), here with one process: without the garbage
-# collector, `make pdf` took 43-50 s instead of 54-62 s.
+# collector, `make pdf` took 43-50 s instead of 54-62 s. LATEXMKOPTS=-xelatex is what
+# Sphinx's LaTeX Makefile recommends "for faster builds": latexmk's XeLaTeX passes (three
+# for this book) write .xdv files and xdvipdfmx makes the PDF once, at the end, instead of
+# after every pass (about 5 s of a core each time); the pages come out the same.
 pdf: $(STAMP) $(ASSETS) $(EXPLORER_DATA)
 	@mkdir -p _build $(HTML)
 	$(BIN)/python tools/execute_chapters.py --jobs $(BUILD_JOBS)
-	$(BIN)/python tools/jupyter_book_jobs.py 1 build --builder pdflatex --warningiserror --nitpick --keep-going --quiet .
+	LATEXMKOPTS=-xelatex $(BIN)/python tools/jupyter_book_jobs.py 1 build --builder pdflatex --warningiserror --nitpick --keep-going --quiet .
 	cp _build/latex/thandle-book.pdf $(HTML)/thandle-book.pdf
 	@echo "The PDF: $(CURDIR)/$(HTML)/thandle-book.pdf"
 

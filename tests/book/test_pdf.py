@@ -163,6 +163,15 @@ def test_the_pdf_has_an_image_for_every_figure(pdf, parsed_pages):
     )
 
 
+def test_the_pdf_is_converted_from_xdv_once(pdf):
+    """latexmk ran in its XeLaTeX mode (``LATEXMKOPTS=-xelatex`` in `make pdf`): the passes
+    wrote ``thandle-book.xdv`` and xdvipdfmx turned the last one into the PDF; without the
+    mode each pass writes a PDF itself and no .xdv is left."""
+    xdv = pdf.with_suffix(".xdv")
+    assert xdv.is_file(), f"no {xdv.name}: latexmk did not run in its -xelatex mode"
+    assert pdf.stat().st_mtime >= xdv.stat().st_mtime, "the PDF is older than the last pass"
+
+
 def test_the_download_button_offers_the_pdf(pdf):
     """make pdf copies the PDF into the site; every page's download menu links it."""
     assert (HTML / "thandle-book.pdf").read_bytes() == pdf.read_bytes()
