@@ -107,7 +107,7 @@ test: lint
 	if [ "$(PDF_COMING)" = 1 ] && [ "$$(cat _build/pdf.status)" != 0 ]; then \
 	    echo "make test: the PDF build failed; the end of _build/pdf.log:"; tail -n 40 _build/pdf.log; status=1; \
 	fi; \
-	$(BIN)/python tools/count_executions.py --max 2 || status=1; \
+	$(BIN)/python tests/book/count_executions.py --max 2 || status=1; \
 	exit $$status
 
 # Jupyter refuses to run as root (containers, CI) unless told it may.
@@ -122,7 +122,7 @@ explorer: $(STAMP)
 # What Binder does, here: a fresh venv from binder/ alone executes every chapter.
 # (CI also runs it inside `make test`, via THANDLE_BINDER_CHECK=1.)
 binder-check:
-	$(PYTHON) tools/check_binder.py
+	$(PYTHON) tests/book/check_binder.py
 
 bench: $(STAMP) $(ASSETS)
 	$(BIN)/python benchmarks/run_all.py

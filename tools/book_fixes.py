@@ -19,9 +19,15 @@
   (the API doctrees were about three times their size, and Sphinx unpickles each several
   times). :func:`_adopt_stray_nodes` sets every node's ``document`` (docutils' public
   attribute) to the page's own.
+- Sphinx never deletes the page of a chapter that was removed or renamed: the old HTML
+  stayed in ``_build/html`` and still answered links and searches of the site.
+  :func:`_remove_stale_pages` deletes, in every folder that holds pages, each ``.html``
+  that no source document of the book writes.
 """
 
 from __future__ import annotations
+
+from pathlib import Path
 
 
 def _fix_page(app, pagename, templatename, context, doctree) -> None:
@@ -67,7 +73,19 @@ def _repository_buttons(app, config) -> None:
         options["launch_buttons"] = {}
 
 
+def _remove_stale_pages(app, exception) -> None:
+    if exception is not None or app.builder.format != "html":
+        return
+    pages = {app.builder.get_target_uri(docname) for docname in app.env.found_docs}
+    outdir = Path(app.outdir)
+    for folder in {Path(page).parent for page in pages} - {Path(".")}:
+        for written in (outdir / folder).glob("*.html"):
+            if written.relative_to(outdir).as_posix() not in pages:
+                written.unlink()
+
+
 def setup(app):
+    app.connect("build-finished", _remove_stale_pages)
     app.connect("config-inited", _repository_buttons)
     # After myst-nb's own html-page-context handler, which adds the per-page scripts.
     app.connect("html-page-context", _fix_page, priority=900)

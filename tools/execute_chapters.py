@@ -10,9 +10,9 @@ chapters run at a time, their kernels are forked from a server that has imported
 libraries (``--no-fork``: started from nothing), and what a cell printed is stored as one
 chunk per stream (:func:`merge_stream_chunks`).
 
-A chapter is stale when the cache holds no run of its source or when the hash of what it
-depends on changed (``tools/chapter_deps.py``: the ``thandle`` modules it imports, their
-packages' data files, the environment files); the hashes are kept in
+A chapter is stale when the cache holds no run of its source or when what its last run
+imported changed (``tools/chapter_deps.py``: the ``thandle`` modules the kernel had imported,
+their packages' data files, the environment files); the records are kept in
 ``_build/.chapter-deps.json``. For each executed chapter ``_build/.chapter-stamps/<chapter>.stamp``
 is rewritten, which ``tools/execution_stamps.py`` declares a dependency of the page, so
 Sphinx re-reads exactly the re-executed pages.
@@ -27,7 +27,6 @@ from __future__ import annotations
 
 import argparse
 import datetime as dt
-import hashlib
 import json
 import os
 import sys
@@ -38,7 +37,7 @@ from pathlib import Path
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 
-from chapter_deps import ROOT, book_dependencies, toc_notebooks  # noqa: E402
+from chapter_deps import PROBE, ROOT, is_current, record, toc_notebooks  # noqa: E402
 
 #: THANDLE_BUILD_DIR moves the logs elsewhere (tests use a temporary one).
 BUILD = Path(os.environ.get("THANDLE_BUILD_DIR", ROOT / "_build"))
@@ -46,7 +45,6 @@ DEPS_FILE = BUILD / ".chapter-deps.json"
 STAMPS = BUILD / ".chapter-stamps"
 EXECUTIONS_LOG = BUILD / "executions.log"
 TIMES_FILE = BUILD / "execution-times.json"
-FINGERPRINT = "(fingerprint of the last complete fill)"
 #: Entries of SymPy's cache in the book's kernels (SymPy's default is 1000; its documented
 #: ``SYMPY_CACHE_SIZE``). The symbolic chapters revisit more subexpressions than that.
 SYMPY_CACHE_SIZE = 100_000
@@ -149,6 +147,7 @@ def execute_one(path: str, cwd: str, timeout, allow_errors: bool) -> dict:
 
     for _attempt in range(KERNEL_START_ATTEMPTS):
         notebook = nbformat.read(path, as_version=4)
+        notebook.cells.append(nbformat.v4.new_code_cell(PROBE))
         started, began = time.perf_counter(), dt.datetime.now(dt.UTC).isoformat()
         client = NotebookClient(
             notebook,
@@ -165,6 +164,9 @@ def execute_one(path: str, cwd: str, timeout, allow_errors: bool) -> dict:
         if error is None or KERNEL_START_FAILED not in error:
             break
     seconds = time.perf_counter() - started
+    probe = notebook.cells.pop()
+    said = "".join(o.get("text", "") for o in probe.get("outputs", []) if o.get("name") == "stdout")
+    modules = json.loads(said) if error is None else []
     cells = cell_times(notebook)
     for cell in notebook.cells:  # myst-nb records no timing
         cell.get("metadata", {}).pop("execution", None)
@@ -179,6 +181,7 @@ def execute_one(path: str, cwd: str, timeout, allow_errors: bool) -> dict:
         "seconds": seconds,
         "error": error,
         "cells": cells,
+        "modules": modules,
     } | first
 
 
@@ -208,35 +211,22 @@ def main(argv: list[str] | None = None) -> int:
             server.close()
 
 
-def fingerprint(chapters: list[Path], deps: dict) -> str:
-    """SHA-1 of the chapters' bytes and dependency hashes: equal means nothing to do."""
-    digest = hashlib.sha1()
-    for path in chapters:
-        chapter = str(path.relative_to(ROOT))
-        digest.update(chapter.encode() + b"\0" + path.read_bytes() + deps[chapter]["hash"].encode())
-    return digest.hexdigest()
-
-
-def _stale(chapters, deps, old, cache, force) -> list[Path]:
+def _stale(chapters, old, cache, force) -> list[Path]:
     import nbformat
 
     stale = []
     for path in chapters:
         chapter = str(path.relative_to(ROOT))
         try:
-            record = cache.match_cache_notebook(nbformat.read(str(path), as_version=4))
+            cached = cache.match_cache_notebook(nbformat.read(str(path), as_version=4))
         except KeyError:
-            record = None
-        if record is not None and (force or old.get(chapter, {}).get("hash") != deps[chapter]["hash"]):
-            changed = sorted(set(deps[chapter]["modules"]) ^ set(old.get(chapter, {}).get("modules", [])))
-            why = "forced" if force else ("dependencies changed" if chapter in old else "no dependency hash")
-            print(
-                f"execute_chapters: dropping the cached {chapter}"
-                f" ({why}{': ' if changed else ''}{', '.join(changed)})"
-            )
-            cache.remove_cache(record.pk)
-            record = None
-        if record is None:
+            cached = None
+        if cached is not None and (force or not is_current(old.get(chapter))):
+            why = "forced" if force else ("dependencies changed" if chapter in old else "no record")
+            print(f"execute_chapters: dropping the cached {chapter} ({why})")
+            cache.remove_cache(cached.pk)
+            cached = None
+        if cached is None:
             stale.append(path)
     return stale
 
@@ -244,17 +234,13 @@ def _stale(chapters, deps, old, cache, force) -> list[Path]:
 def _fill(args, config: dict, server) -> int:
     """Execute and cache the stale chapters of ``args``."""
     chapters = [Path(c).resolve() for c in args.chapters] or toc_notebooks()
-    deps = book_dependencies(chapters)
     old = json.loads(DEPS_FILE.read_text()) if DEPS_FILE.is_file() else {}
-    print_ = fingerprint(chapters, deps)
-    if not args.force and old.get(FINGERPRINT) == print_ and (Path(config["cache"]) / "global.db").is_file():
-        print(f"execute_chapters: {len(chapters)} chapters unchanged since the last fill: nothing to execute")
-        return 0
+    old = {chapter: recorded for chapter, recorded in old.items() if isinstance(recorded, dict)}
     from jupyter_cache import get_cache
     from jupyter_cache.base import CacheBundleIn
 
     cache = get_cache(str(config["cache"]))
-    stale = _stale(chapters, deps, old, cache, args.force)
+    stale = _stale(chapters, old, cache, args.force)
     print(
         f"execute_chapters: {len(chapters) - len(stale)} chapters cached,"
         f" {len(stale)} to execute, {args.jobs} at a time"
@@ -288,7 +274,8 @@ def _fill(args, config: dict, server) -> int:
             cache.cache_notebook_bundle(bundle, check_validity=False, overwrite=True)
             stamp = stamp_path(chapter)
             stamp.parent.mkdir(parents=True, exist_ok=True)
-            stamp.write_text(f"{dt.datetime.now(dt.UTC).isoformat()} {deps[chapter]['hash']}\n")
+            old[chapter] = record(outcome["modules"])
+            stamp.write_text(f"{dt.datetime.now(dt.UTC).isoformat()} {old[chapter]['hash']}\n")
             times[chapter] = {k: outcome.get(k) for k in ("cells", "kernel_start_s", "first_cell_s")}
             times[chapter]["total_s"] = outcome["seconds"]
             print(f"execute_chapters: {chapter:42s} {outcome['seconds']:6.1f} s", flush=True)
@@ -297,11 +284,11 @@ def _fill(args, config: dict, server) -> int:
             f"execute_chapters: {len(stale) - len(failures)} executed in {time.perf_counter() - start:.1f} s"
         )
         TIMES_FILE.write_text(json.dumps(times, indent=1))
-    # Failed chapters keep no hash, so they run again next time.
-    new = dict(old) | {FINGERPRINT: None if failures else print_}
-    new.update({c: deps[c] for c in deps if c not in failures})
+    # A failed chapter keeps no record, so it runs again next time.
+    for chapter in failures:
+        old.pop(chapter, None)
     DEPS_FILE.parent.mkdir(parents=True, exist_ok=True)
-    DEPS_FILE.write_text(json.dumps(new, indent=1, sort_keys=True))
+    DEPS_FILE.write_text(json.dumps(old, indent=1, sort_keys=True))
     if failures:
         print(f"execute_chapters: {len(failures)} chapter(s) failed: {', '.join(failures)}", file=sys.stderr)
         return 1

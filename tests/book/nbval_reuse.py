@@ -110,6 +110,12 @@ def pytest_unconfigure(config) -> None:
         _SERVER.pop().close()
 
 
+#: Per nbval notebook collector (``IPyNbFile``): the fresh outputs of its cells so far, and
+#: its last cell item. Kept here, not as attributes of nbval's objects.
+_FRESH: dict = {}
+_LAST_CELL: dict = {}
+
+
 def _is_nbval_cell(item) -> bool:
     return type(item).__name__ == "IPyNbCell" and hasattr(item.parent, "kernel")
 
@@ -195,7 +201,7 @@ class ProbeItem(pytest.Item):
     def _check(self, outputs) -> None:
         text, _ = _text_of(outputs)
         if self.probe.check is not None:
-            self.probe.check(text, getattr(self.parent, "_fresh_outputs", {}))
+            self.probe.check(text, _FRESH.get(self.parent, {}))
 
     def reportinfo(self):
         return self.parent.fspath, 0, f"{_chapter(self.parent)}::probe {self.probe.name}"
@@ -210,7 +216,7 @@ def pytest_collection_modifyitems(session, config, items) -> None:
             by_file.setdefault(item.parent, []).append(item)
     after: dict = {}  # nbval cell item -> probe items to run right after it
     for parent, cells in by_file.items():
-        cells[-1]._nbval_reuse_last = True
+        _LAST_CELL[parent] = cells[-1]
         notebook = getattr(parent, "nb", None)
         probes = [
             p
@@ -236,13 +242,12 @@ def pytest_runtest_call(item):
         yield
         return
     parent = item.parent
-    if not getattr(parent, "_nbval_reuse_logged", False):
-        parent._nbval_reuse_logged = True
-        parent._fresh_outputs = {"chapter": _chapter(parent), "cells": []}
+    if parent not in _FRESH:
+        _FRESH[parent] = {"chapter": _chapter(parent), "cells": []}
         log_execution(_chapter(parent), "nbval")
     yield
     text, error = _text_of(item.test_outputs)
-    parent._fresh_outputs["cells"].append(
+    _FRESH[parent]["cells"].append(
         {
             "index": _cell_index(parent.nb, item.cell),
             "id": item.cell.get("id", ""),
@@ -251,11 +256,9 @@ def pytest_runtest_call(item):
             "error": error,
         }
     )
-    if getattr(item, "_nbval_reuse_last", False):
+    if _LAST_CELL.get(parent) is item:
         OUTPUTS.mkdir(parents=True, exist_ok=True)
-        (OUTPUTS / (Path(_chapter(parent)).stem + ".json")).write_text(
-            json.dumps(parent._fresh_outputs, indent=1)
-        )
+        (OUTPUTS / (Path(_chapter(parent)).stem + ".json")).write_text(json.dumps(_FRESH[parent], indent=1))
 
 
 def book_outputs(path: Path) -> list[dict]:

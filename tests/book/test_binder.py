@@ -1,7 +1,7 @@
 """binder/: pinned, in step with requirements.lock, installs the package itself.
 
 The full check (a fresh venv from binder/ alone executing every chapter) takes
-minutes and needs the package index: it is ``tools/check_binder.py``
+minutes and needs the package index: it is ``tests/book/check_binder.py``
 (``make binder-check``), and runs here only with ``THANDLE_BINDER_CHECK=1``.
 """
 
@@ -16,7 +16,7 @@ import tomllib
 import pytest
 from common import ROOT
 
-sys.path.insert(0, str(ROOT / "tools"))
+sys.path.insert(0, str(ROOT / "tests" / "book"))
 import check_binder  # noqa: E402
 
 PIN = re.compile(r"^[A-Za-z0-9][A-Za-z0-9._-]*(\[[A-Za-z0-9,._-]+\])?==[A-Za-z0-9.+!_-]+$")
@@ -79,6 +79,9 @@ def test_the_check_runs_every_chapter_of_a_clean_copy(tmp_path):
 )
 def test_fresh_binder_venv_executes_every_notebook():
     result = subprocess.run(
-        [sys.executable, str(ROOT / "tools" / "check_binder.py")], cwd=ROOT, capture_output=True, text=True
+        [sys.executable, str(ROOT / "tests" / "book" / "check_binder.py")],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
     )
     assert result.returncode == 0, result.stdout[-5000:] + result.stderr[-5000:]

@@ -34,3 +34,24 @@ def test_nodes_parsed_in_a_scratch_document_are_adopted_by_the_page():
     assert all(node.document is page for node in page.findall())
     assert len(pickle.dumps(page)) < before
     assert page.astext().startswith("A page.") and "emphasis" in page.astext()
+
+
+def test_pages_of_removed_chapters_are_deleted_and_no_other(tmp_path):
+    from types import SimpleNamespace
+
+    kept = ["index.html", "genindex.html", "chapters/01-intro.html", "api/thandle.euler.html"]
+    stale = ["chapters/12-old-name.html", "api/thandle.gone.html"]
+    for name in kept + stale + ["_static/page.html"]:
+        (tmp_path / name).parent.mkdir(parents=True, exist_ok=True)
+        (tmp_path / name).write_text("<html></html>")
+    app = SimpleNamespace(
+        outdir=str(tmp_path),
+        builder=SimpleNamespace(format="html", get_target_uri=lambda docname: docname + ".html"),
+        env=SimpleNamespace(found_docs={"index", "chapters/01-intro", "api/thandle.euler"}),
+    )
+    book_fixes._remove_stale_pages(app, None)
+    left = sorted(p.relative_to(tmp_path).as_posix() for p in tmp_path.rglob("*.html"))
+    assert left == sorted(kept + ["_static/page.html"])
+    (tmp_path / stale[0]).write_text("<html></html>")
+    book_fixes._remove_stale_pages(app, RuntimeError("the build failed"))
+    assert (tmp_path / stale[0]).is_file()

@@ -15,6 +15,7 @@ repository's ``.venv``; its own ``thandle`` comes first on the kernels' path
 
 from __future__ import annotations
 
+import json
 import os
 import shutil
 import subprocess
@@ -26,7 +27,7 @@ import pytest
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "tools"))
 
-from chapter_deps import book_dependencies, toc_notebooks  # noqa: E402
+from chapter_deps import toc_notebooks  # noqa: E402
 
 VENV = ROOT / ".venv"
 DATA_FILE = "thandle/errata/slips.toml"
@@ -102,11 +103,8 @@ def _executed(copy: Path) -> list[str]:
 
 
 def test_a_data_file_edit_reexecutes_the_chapters_that_use_it(copy):
-    dependents = sorted(
-        chapter
-        for chapter, info in book_dependencies(toc_notebooks(copy), copy).items()
-        if DATA_FILE in info["modules"]
-    )
+    recorded = json.loads((copy / "_build" / ".chapter-deps.json").read_text())
+    dependents = sorted(chapter for chapter, info in recorded.items() if DATA_FILE in info["data"])
     assert "chapters/appendix-errata.ipynb" in dependents
     assert len(dependents) < len(toc_notebooks(copy))
     (copy / "_build" / "executions.log").unlink(missing_ok=True)

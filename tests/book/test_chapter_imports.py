@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import ast
 import importlib.util
+import json
 import subprocess
 import sys
 from functools import cache
@@ -22,9 +23,36 @@ from common import ROOT
 
 sys.path.insert(0, str(ROOT / "tools"))
 
-from chapter_deps import imported_names, notebook_cells, toc_notebooks  # noqa: E402
+from chapter_deps import toc_notebooks  # noqa: E402
 
 CHAPTERS = toc_notebooks(ROOT)
+
+
+def notebook_cells(path) -> list[str]:
+    """The sources of a notebook's code cells, IPython magics and shell escapes blanked out."""
+    notebook = json.loads(path.read_text(encoding="utf-8"))
+    cells = [c for c in notebook["cells"] if c["cell_type"] == "code"]
+    sources = ["".join(c["source"]) if isinstance(c["source"], list) else c["source"] for c in cells]
+    return [
+        "\n".join("" if line.lstrip().startswith(("%", "!", "?")) else line for line in source.splitlines())
+        for source in sources
+    ]
+
+
+def imported_names(source: str) -> set[str]:
+    """Dotted names ``source`` imports, with ``pkg.name`` for each ``from pkg import name``."""
+    try:
+        tree = ast.parse(source)
+    except SyntaxError:
+        return set()
+    names = set()
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import):
+            names.update(alias.name for alias in node.names)
+        elif isinstance(node, ast.ImportFrom) and node.module and not node.level:
+            names.add(node.module)
+            names.update(f"{node.module}.{alias.name}" for alias in node.names)
+    return names
 
 
 def module_attribute_chains(cells: list[str]) -> set[str]:

@@ -1,8 +1,9 @@
-"""The dependency walk of tools/chapter_deps.py: which package modules a chapter needs."""
+"""tools/chapter_deps.py: a chapter depends on the modules it imported when it ran."""
 
 from __future__ import annotations
 
 import json
+import subprocess
 import sys
 from pathlib import Path
 
@@ -13,171 +14,81 @@ sys.path.insert(0, str(ROOT / "tools"))
 
 import chapter_deps  # noqa: E402
 
-
-def write_package(root: Path, files: dict[str, str]) -> dict[str, Path]:
-    for name, text in files.items():
-        path = root / name
-        path.parent.mkdir(parents=True, exist_ok=True)
-        path.write_text(text)
-    return chapter_deps.package_modules(root / "pkg")
-
-
 FILES = {
-    "pkg/__init__.py": "from .bodies import Body\n",
-    "pkg/bodies.py": "import numpy as np\nfrom ._validation import check\n",
-    "pkg/_validation.py": "",
-    "pkg/polhode.py": "from ._validation import check\n",
-    "pkg/flip.py": "from .polhode import polhode\nfrom . import euler\n",
+    "pkg/__init__.py": "",
     "pkg/euler.py": "import math\n",
-    "pkg/noether.py": "from .lagrange import solve\n",
-    "pkg/lagrange.py": "import sympy\n",
-    "pkg/plotting/__init__.py": "from .paths import plot_orbits\nfrom .polhodes import plot_polhodes\n",
-    "pkg/plotting/paths.py": "from .style import new_figure\n",
-    "pkg/plotting/style.py": "",
-    "pkg/plotting/polhodes.py": "from ..polhode import polhode\nfrom .style import new_figure\n",
+    "pkg/flip.py": "from . import euler\n",
+    "pkg/errata/__init__.py": "",
+    "pkg/errata/data.py": "import tomllib\n",
+    "pkg/errata/slips.toml": "[a]\n",
+    "pkg/errata/tables/more.csv": "1,2\n",  # a plain folder below the package: its data too
+    "pkg/errata/sub/__init__.py": "",  # a package of its own: not errata's data
+    "pkg/errata/sub/other.toml": "",
+    "requirements.lock": "numpy==2.0\n",
 }
 
 
 @pytest.fixture
-def package(tmp_path):
-    modules = write_package(tmp_path, FILES)
-    return chapter_deps.Package(modules)
+def root(tmp_path):
+    for name, text in FILES.items():
+        (tmp_path / name).parent.mkdir(parents=True, exist_ok=True)
+        (tmp_path / name).write_text(text)
+    return tmp_path
 
 
-def deps(package, *cells):
-    return chapter_deps.chapter_dependencies(list(cells), package)
+def test_module_names_map_to_their_source_files(root):
+    assert chapter_deps.module_file("pkg.euler", root) == root / "pkg" / "euler.py"
+    assert chapter_deps.module_file("pkg.errata", root) == root / "pkg" / "errata" / "__init__.py"
+    assert chapter_deps.module_file("pkg.gone", root) is None
 
 
-def test_transitive_import_through_another_module(package):
-    # flip imports polhode, so a chapter importing flip depends on polhode too.
-    found = deps(package, "from pkg.flip import flip_times\n")
-    assert {"pkg.flip", "pkg.polhode", "pkg.euler", "pkg._validation"} <= found
-    assert "pkg.noether" not in found and "pkg.lagrange" not in found
-
-
-def test_plain_import_and_parent_package_run(package):
-    found = deps(package, "import pkg.noether as n\n")
-    # importing pkg.noether runs pkg/__init__.py, which imports pkg.bodies
-    assert found == {"pkg", "pkg.bodies", "pkg._validation", "pkg.noether", "pkg.lagrange"}
-
-
-def test_reexported_name_needs_only_its_submodule(package):
-    # plotting/__init__ re-exports plot_orbits from paths: polhode is not needed.
-    found = deps(package, "from pkg.plotting import plot_orbits\n")
-    assert {"pkg.plotting", "pkg.plotting.paths", "pkg.plotting.style"} <= found
-    assert "pkg.polhode" not in found and "pkg.plotting.polhodes" not in found
-    found = deps(package, "from pkg.plotting import plot_polhodes\n")
-    assert "pkg.polhode" in found
-
-
-def test_star_reexport_needs_only_the_submodule_that_lists_the_name(tmp_path):
-    # thandle/plotting/__init__.py re-exports with ``from .paths import *``: the name is
-    # found in the submodule's literal __all__, so polhode is still not needed.
-    files = dict(FILES)
-    files["pkg/plotting/__init__.py"] = "from .paths import *\nfrom .polhodes import *\n"
-    files["pkg/plotting/paths.py"] = '__all__ = ["plot_orbits"]\nfrom .style import new_figure\n'
-    files["pkg/plotting/polhodes.py"] = '__all__ = ("plot_polhodes",)\n' + FILES["pkg/plotting/polhodes.py"]
-    package = chapter_deps.Package(write_package(tmp_path, files))
-    found = deps(package, "from pkg.plotting import plot_orbits\n")
-    assert {"pkg.plotting", "pkg.plotting.paths", "pkg.plotting.style"} <= found
-    assert "pkg.polhode" not in found and "pkg.plotting.polhodes" not in found
-    assert "pkg.polhode" in deps(package, "from pkg.plotting import plot_polhodes\n")
-
-
-def test_real_plotting_reexports_do_not_tie_every_chapter_to_polhode():
-    modules = chapter_deps.package_modules(ROOT / "thandle")
-    found = chapter_deps.chapter_dependencies(["from thandle.plotting import plot_orbits\n"], modules)
-    assert "thandle.plotting.paths" in found and "thandle.polhode" not in found
-
-
-def test_whole_package_import_needs_everything_it_imports(package):
-    found = deps(package, "import pkg.plotting\n")
-    assert "pkg.polhode" in found and "pkg.plotting.paths" in found
-
-
-def test_magics_and_unparsable_cells_do_not_hide_imports(package):
-    cells = [
-        chapter_deps._code_of_cell("%matplotlib inline\nfrom pkg import euler\n"),
-        "this is not python (\nfrom pkg.noether import charge\n",
+def test_the_data_files_of_a_modules_package(root):
+    assert chapter_deps.data_of(["pkg.errata.data"], root) == [
+        "pkg/errata/slips.toml",
+        "pkg/errata/tables/more.csv",
     ]
-    found = deps(package, *cells)
-    assert {"pkg.euler", "pkg.noether", "pkg.lagrange"} <= found
+    assert chapter_deps.data_of(["pkg.euler", "pkg.flip"], root) == []
 
 
-def test_hash_changes_only_with_a_dependency(tmp_path):
-    modules = write_package(tmp_path, FILES)
-    package = chapter_deps.Package(modules)
-    uses_flip = deps(package, "from pkg.flip import x\n")
-    uses_noether = deps(package, "from pkg.noether import x\n")
-    before = (
-        chapter_deps.dependency_hash(uses_flip, modules, tmp_path),
-        chapter_deps.dependency_hash(uses_noether, modules, tmp_path),
-    )
-    (tmp_path / "pkg" / "polhode.py").write_text("from ._validation import check\n# edited\n")
-    after = (
-        chapter_deps.dependency_hash(uses_flip, modules, tmp_path),
-        chapter_deps.dependency_hash(uses_noether, modules, tmp_path),
-    )
-    assert before[0] != after[0]
-    assert before[1] == after[1]
+@pytest.mark.parametrize(
+    ("edited", "flip_changes", "errata_changes"),
+    [
+        ("pkg/euler.py", True, False),
+        ("pkg/errata/data.py", False, True),
+        ("pkg/errata/slips.toml", False, True),
+        ("pkg/errata/tables/more.csv", False, True),
+        ("pkg/errata/sub/other.toml", False, False),
+        ("requirements.lock", True, True),
+    ],
+)
+def test_the_hash_changes_exactly_with_a_dependency(root, edited, flip_changes, errata_changes):
+    flip, errata = ["pkg", "pkg.flip", "pkg.euler"], ["pkg", "pkg.errata", "pkg.errata.data"]
+    before = [chapter_deps.record(modules, root) for modules in (flip, errata)]
+    assert all(chapter_deps.is_current(r, root) for r in before)
+    with (root / edited).open("a") as file:
+        file.write("# edited\n")
+    assert [not chapter_deps.is_current(r, root) for r in before] == [flip_changes, errata_changes]
 
 
-def test_notebook_cells_reads_code_cells_only(tmp_path):
-    notebook = {
-        "cells": [
-            {"cell_type": "markdown", "source": "import pkg.noether"},
-            {"cell_type": "code", "source": ["from pkg import euler\n", "x = 1\n"]},
-        ],
-        "metadata": {},
-        "nbformat": 4,
-        "nbformat_minor": 5,
-    }
-    path = tmp_path / "c.ipynb"
-    path.write_text(json.dumps(notebook))
-    assert chapter_deps.notebook_cells(path) == ["from pkg import euler\nx = 1"]
+def test_a_chapter_whose_module_is_gone_is_stale(root):
+    recorded = chapter_deps.record(["pkg", "pkg.flip"], root)
+    (root / "pkg" / "flip.py").unlink()
+    assert chapter_deps.dependency_hash(["pkg", "pkg.flip"], root) is None
+    assert not chapter_deps.is_current(recorded, root)
+    assert not chapter_deps.is_current(None, root)
 
 
-def test_real_package_flip_chapter():
-    # On the real package: flip imports euler and stability.
-    modules = chapter_deps.package_modules(ROOT / "thandle")
-    found = chapter_deps.chapter_dependencies(["from thandle.flip import flip_times\n"], modules)
-    assert {"thandle", "thandle.flip", "thandle.euler", "thandle.stability"} <= found
-    assert "thandle.noether" not in found
+def test_the_probe_names_what_the_kernel_imported_through_other_modules():
+    code = f"import thandle.errata\n{chapter_deps.PROBE}"
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True, cwd=ROOT)
+    modules = json.loads(done.stdout)
+    assert {"thandle", "thandle.errata", "thandle.errata.data"} <= set(modules)
+    assert "thandle.noether" not in modules
+    assert "thandle/errata/slips.toml" in chapter_deps.record(modules)["data"]
 
 
 def test_toc_notebooks_lists_existing_notebooks():
     notebooks = chapter_deps.toc_notebooks(ROOT)
     assert notebooks and all(p.suffix == ".ipynb" and p.is_file() for p in notebooks)
     assert ROOT / "chapters" / "01-intro.ipynb" in notebooks
-
-
-def test_a_data_file_is_part_of_its_packages_modules(tmp_path):
-    files = dict(FILES) | {
-        "pkg/errata/__init__.py": "from .data import slips\n",
-        "pkg/errata/data.py": "import tomllib\n",
-        "pkg/errata/slips.toml": "[a]\n",
-        "pkg/errata/tables/more.csv": "1,2\n",  # a plain folder below the package: its data too
-    }
-    modules = write_package(tmp_path, files)
-    package = chapter_deps.Package(modules)
-    uses_errata, uses_euler = (
-        deps(package, "from pkg.errata import slips\n"),
-        deps(package, "import pkg.euler\n"),
-    )
-    data = chapter_deps.data_of(uses_errata, modules)
-    assert [p.relative_to(tmp_path).as_posix() for p in data] == [
-        "pkg/errata/slips.toml",
-        "pkg/errata/tables/more.csv",
-    ]
-    assert chapter_deps.data_of(uses_euler, modules) == []
-    before = [chapter_deps.dependency_hash(d, modules, tmp_path) for d in (uses_errata, uses_euler)]
-    for name in ("pkg/errata/slips.toml", "pkg/errata/tables/more.csv"):
-        (tmp_path / name).write_text("edited\n")
-        after = [chapter_deps.dependency_hash(d, modules, tmp_path) for d in (uses_errata, uses_euler)]
-        assert after[0] != before[0] and after[1] == before[1]
-        before = after
-
-
-def test_the_errata_chapter_depends_on_the_slips_file():
-    found = chapter_deps.book_dependencies([ROOT / "chapters" / "appendix-errata.ipynb"])
-    assert "thandle/errata/slips.toml" in found["chapters/appendix-errata.ipynb"]["modules"]
+    assert ROOT / "chapters" / "appendix-errata.ipynb" in notebooks

@@ -7,6 +7,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "tools"))
+sys.path.insert(0, str(ROOT / "tests" / "book"))
 
 import count_executions  # noqa: E402
 from execute_chapters import log_execution  # noqa: E402

@@ -1,6 +1,6 @@
 """Check what Binder would do: a fresh venv from binder/ alone runs every chapter.
 
-    python3 tools/check_binder.py [--keep] [--workdir DIR] [--timeout SECONDS]
+    python3 tests/book/check_binder.py [--keep] [--workdir DIR] [--timeout SECONDS]
 
 1. copies the repository (its working tree without .git, .venv, _build, vendor and
    caches) into a temporary directory, as Binder clones it;
@@ -25,9 +25,11 @@ import tempfile
 import time
 from pathlib import Path
 
-from kernel_forkserver import reader_environment
+ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "tools"))
 
-ROOT = Path(__file__).resolve().parent.parent
+from kernel_forkserver import reader_environment  # noqa: E402
+
 BINDER = ROOT / "binder"
 IGNORED = (
     ".git",
