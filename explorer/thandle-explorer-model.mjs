@@ -367,26 +367,23 @@ export function torqueFreeExact(moments, w0, times) {
     for (let i = 0; i < n; i++) out[i] = [w0[0], w0[1], w0[2]];
     return out;
   }
-  const { p, q, r, amplitude, lam, u0, m, m1, K } = motion;
+  const { lam, u0 } = motion;
   for (let i = 0; i < n; i++) {
-    const u = u0 + lam * (scale * times[i]);
-    let sn;
-    let cn;
-    let dn;
-    if (m === 0.0) {
-      sn = Math.sin(u);
-      cn = Math.cos(u);
-      dn = 1.0;
-    } else {
-      [sn, cn, dn] = jacobi(u, m, m1, K);
-    }
-    const row = [0, 0, 0];
-    row[p] = scale * (amplitude[p] * cn);
-    row[q] = scale * (amplitude[q] * sn);
-    row[r] = scale * (amplitude[r] * dn);
-    out[i] = row;
+    out[i] = omegaAt(motion, u0 + lam * (scale * times[i])).map((w) => scale * w);
   }
   return out;
+}
+
+/** omega [w1, w2, w3] of a non-constant `motion` at the elliptic argument u (thandle.euler._omega_at). */
+function omegaAt(motion, u) {
+  const { p, q, r, amplitude, m, m1, K } = motion;
+  // m = 0: a symmetric body, uniform precession, exact trigonometry
+  const [sn, cn, dn] = m === 0.0 ? [Math.sin(u), Math.cos(u), 1.0] : jacobi(u, m, m1, K);
+  const omega = [0, 0, 0];
+  omega[p] = amplitude[p] * cn;
+  omega[q] = amplitude[q] * sn;
+  omega[r] = amplitude[r] * dn;
+  return omega;
 }
 
 /** Period of omega(t); Infinity on a separatrix (thandle.euler.polhode_period). */
@@ -449,22 +446,9 @@ export function attitudeAt(free, t) {
   if (free.constant) return steadyAttitude(free.w0, t);
   const { moments, motion, J } = free;
   const [a, b, r] = free.axes;
-  const { p, q, amplitude, lam, u0, m, m1, K } = motion;
+  const { p, lam, u0 } = motion;
   const u = u0 + lam * t;
-  let sn;
-  let cn;
-  let dn;
-  if (m === 0.0) {
-    sn = Math.sin(u);
-    cn = Math.cos(u);
-    dn = 1.0;
-  } else {
-    [sn, cn, dn] = jacobi(u, m, m1, K);
-  }
-  const omega = [0, 0, 0];
-  omega[p] = amplitude[p] * cn;
-  omega[q] = amplitude[q] * sn;
-  omega[r] = amplitude[r] * dn;
+  const omega = omegaAt(motion, u);
   const Jb = [moments[0] * omega[0], moments[1] * omega[1], moments[2] * omega[2]];
   const theta = Math.acos(Math.min(Math.max(Jb[r] / J, -1.0), 1.0));
   const psi = Math.atan2(Jb[a], Jb[b]);
