@@ -28,7 +28,9 @@
 // number of curves and points) are not written here:
 // they come in `config`, which tools/write_explorer_data.py writes from thandle itself.
 //
-// This module touches no DOM, so node's test runner imports it as it is.
+// This module touches no DOM (element() alone makes nodes, when a page calls it: the
+// explorer and the 3D view share it here, the one module both of them import), so
+// node's test runner imports it as it is.
 
 const EPS = Number.EPSILON; // numpy.finfo(float).eps
 const MACHEP = 1.11022302462515654042e-16; // Cephes' machine epsilon (2^-53)
@@ -953,4 +955,18 @@ export function makeApi(config) {
   }
 
   return { views, omega, attitude, summary: (params) => views(params).summary ?? null, config };
+}
+
+// ------------------------------------------------------------------------------------
+// the page: the DOM helper of thandle-explorer.mjs and thandle-flip3d.mjs
+
+/** A new <tag> element with the attributes (`text` sets its text) and the children. */
+export function element(tag, attributes = {}, children = []) {
+  const node = document.createElement(tag);
+  for (const [name, value] of Object.entries(attributes)) {
+    if (name === "text") node.textContent = value;
+    else node.setAttribute(name, value);
+  }
+  for (const child of children) node.append(child);
+  return node;
 }

@@ -22,6 +22,8 @@
 import DATA from "./thandle-explorer-data.mjs";
 import * as model from "./thandle-explorer-model.mjs";
 
+const { element } = model;
+
 const COLORS = DATA.colors.axes;
 const BLACK = DATA.colors.palette.black;
 const SKY = DATA.colors.palette.sky;
@@ -44,16 +46,6 @@ const mapReady = new Promise((resolve) => {
 });
 mapImage.alt = "";
 mapImage.src = new URL(DATA.map.image, import.meta.url).href;
-
-function element(tag, attributes = {}, children = []) {
-  const node = document.createElement(tag);
-  for (const [name, value] of Object.entries(attributes)) {
-    if (name === "text") node.textContent = value;
-    else node.setAttribute(name, value);
-  }
-  for (const child of children) node.append(child);
-  return node;
-}
 
 /** A canvas of a given CSS size, sharp on high-density screens; returns {ctx}. */
 function sharpCanvas(canvas, width, height) {

@@ -20,6 +20,8 @@
 import DATA from "./thandle-explorer-data.mjs";
 import * as model from "./thandle-explorer-model.mjs";
 
+const { element } = model;
+
 const COLORS = DATA.colors.axes;
 const BLACK = DATA.colors.palette.black;
 const STILL = new URL("thandle-flip3d-still.png", import.meta.url).href;
@@ -29,16 +31,6 @@ const SPEEDS = [
 ];
 const TRACE_POINTS = 1200;
 let counter = 0;
-
-function element(tag, attributes = {}, children = []) {
-  const node = document.createElement(tag);
-  for (const [name, value] of Object.entries(attributes)) {
-    if (name === "text") node.textContent = value;
-    else node.setAttribute(name, value);
-  }
-  for (const child of children) node.append(child);
-  return node;
-}
 
 /** True where the browser can draw WebGL (asked once, on a canvas of our own, so that
  *  three.js never meets a missing context and logs an error). */
