@@ -44,6 +44,10 @@ class Audit:
     requests: list[str] = field(default_factory=list)
 
 
+#: The default timeout (ms) of the pages :func:`open_explorer` opens: generous, since the
+#: browser tests share two cores with the book's other tests.
+LOADED_MS = 120_000
+
 #: Pages loading at once in :func:`audit_pages`. Most of an audit is waiting (for the
 #: network to stay idle for 500 ms, then ``settle_ms``), which pages can do together.
 CONCURRENT_PAGES = 12
@@ -155,3 +159,15 @@ class PageWatch:
             if urlsplit(url).scheme not in ("data", "blob", "about")
             and urlsplit(url).hostname not in ("127.0.0.1", "localhost")
         ]
+
+
+def open_explorer(browser, url: str) -> tuple:
+    """A new page of ``browser`` at ``url``, a page with a static explorer, once the explorer is
+    ready and the network idle, and its :class:`PageWatch`; its default timeout is LOADED_MS."""
+    page = browser.new_page(viewport={"width": 1200, "height": 1000})
+    page.set_default_timeout(LOADED_MS)
+    watch = PageWatch(page)
+    page.goto(url, wait_until="load")
+    page.wait_for_function("() => window.thandleExplorer && window.thandleExplorer.ready")
+    page.wait_for_load_state("networkidle")
+    return page, watch

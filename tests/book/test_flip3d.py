@@ -10,8 +10,9 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from browser_audit import PageWatch
+from browser_audit import LOADED_MS, PageWatch, open_explorer
 from scipy.optimize import brentq
+from slider_params import random_params
 
 from thandle.bodies import moments_from_ratios
 from thandle.euler import orientation, torque_free_exact
@@ -20,7 +21,6 @@ from thandle.poinsot import orientation_exact
 
 EXPLORER = "chapters/18-explorer.html"
 BOUNDARY_GAP = 1e-3  # two moments this far apart, relative to the largest
-LOADED_MS = 120_000  # generous: the tests share two cores with the book's other tests
 
 
 def _gap(a: float, b: float, i: int, j: int) -> float:
@@ -59,23 +59,13 @@ def near_boundary_params(count: int, seed: int = 33) -> list[dict]:
     return out
 
 
-def random_params(count: int, seed: int = 1833) -> list[dict]:
-    rng = np.random.default_rng(seed)
-    out = []
-    for _ in range(count):
-        a, b, R = (float(rng.uniform(*SLIDERS[name][:2])) for name in ("a", "b", "R"))
-        epsilon = float(10 ** rng.uniform(*SLIDERS["log10_epsilon"][:2]))
-        out.append({"a": a, "b": b, "R": R, "axis": int(rng.integers(1, 4)), "epsilon": epsilon})
-    return out
-
-
 def two_flips(views) -> float:
     """Two flip intervals, or two periods of the wobble where nothing flips (s)."""
     motion = views.motion
     return 2 * motion.flip_interval if motion.flip_interval else 2 * motion.period
 
 
-HANDLES = random_params(66) + near_boundary_params(34)
+HANDLES = random_params(66, seed=1833) + near_boundary_params(34)
 
 
 def test_the_handles_cover_both_regimes_and_the_boundaries():
@@ -109,11 +99,7 @@ def test_python_attitude_of_the_handles_agrees_with_integration():
 
 @pytest.fixture(scope="module")
 def explorer_page(browser, serve_html):
-    page = browser.new_page(viewport={"width": 1200, "height": 1000})
-    page.set_default_timeout(LOADED_MS)
-    watch = PageWatch(page)
-    page.goto(f"{serve_html}/{EXPLORER}", wait_until="load")
-    page.wait_for_function("() => window.thandleExplorer && window.thandleExplorer.ready")
+    page, watch = open_explorer(browser, f"{serve_html}/{EXPLORER}")
     yield page, watch
     page.close()
 

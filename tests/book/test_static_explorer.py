@@ -15,7 +15,8 @@ import math
 
 import numpy as np
 import pytest
-from browser_audit import PageWatch
+from browser_audit import PageWatch, open_explorer
+from slider_params import random_params
 
 from thandle.euler import torque_free_exact
 from thandle.explorer_model import SLIDERS, explorer_views, summary_lines
@@ -32,16 +33,6 @@ EXPLORER_FILES = (
     "thandle-explorer.css",
     "thandle-explorer-classic.js",
 )
-
-
-def _random_params(count: int, seed: int = 2016) -> list[dict]:
-    rng = np.random.default_rng(seed)
-    out = []
-    for _ in range(count):
-        a, b, R = (float(rng.uniform(*SLIDERS[name][:2])) for name in ("a", "b", "R"))
-        epsilon = float(10 ** rng.uniform(*SLIDERS["log10_epsilon"][:2]))
-        out.append({"a": a, "b": b, "R": R, "axis": int(rng.integers(1, 4)), "epsilon": epsilon})
-    return out
 
 
 def _relative(actual, expected, rtol: float) -> bool:
@@ -66,11 +57,7 @@ def test_explorer_files_are_small_and_in_the_book(built_html):
 
 @pytest.fixture(scope="module")
 def explorer_page(browser, serve_html):
-    page = browser.new_page(viewport={"width": 1200, "height": 1000})
-    watch = PageWatch(page)
-    page.goto(f"{serve_html}/{CHAPTER}", wait_until="load")
-    page.wait_for_function("() => window.thandleExplorer && window.thandleExplorer.ready", timeout=15000)
-    page.wait_for_load_state("networkidle")
+    page, watch = open_explorer(browser, f"{serve_html}/{CHAPTER}")
     yield page, watch
     page.close()
 
@@ -80,7 +67,7 @@ pytestmark = pytest.mark.browser
 
 def test_views_agree_with_explorer_views_for_200_random_handles(explorer_page):
     page, watch = explorer_page
-    params = _random_params(200)
+    params = random_params(200, seed=2016)
     got = page.evaluate("params => params.map(p => window.thandleExplorer.views(p))", params)
     problems = []
     for p, js in zip(params, got):
@@ -114,7 +101,7 @@ def test_views_agree_with_explorer_views_for_200_random_handles(explorer_page):
 def test_omega_agrees_with_torque_free_exact_over_two_flips(explorer_page):
     page, watch = explorer_page
     cases = []
-    for p in _random_params(200):
+    for p in random_params(200, seed=2016):
         views = explorer_views(**p)
         motion = views.motion
         # two flips, or two periods of the wobble when nothing flips
