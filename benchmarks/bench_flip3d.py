@@ -17,17 +17,12 @@ Needs the built book (`make book`).
 
 from __future__ import annotations
 
-import functools
 import gzip
-import http.server
 import statistics
-import threading
-from pathlib import Path
 
-from timing import ROOT, print_results
+from book_page import HTML, open_page, skip_reason
+from timing import print_results
 
-HTML = ROOT / "_build" / "html"
-CHROMIUM = Path("/usr/bin/chromium")
 PAGE = "chapters/01-intro.html"
 FRAME_GOAL_MS = 2.0
 BYTES_BUDGET = 700 * 1024
@@ -61,11 +56,6 @@ async (milliseconds) => {
 """
 
 
-class _Quiet(http.server.SimpleHTTPRequestHandler):
-    def log_message(self, *args) -> None:
-        pass
-
-
 def added_bytes() -> dict:
     raw = {name: (HTML / "_static" / name).read_bytes() for name in ADDED_FILES}
     total = sum(len(data) for data in raw.values())
@@ -78,28 +68,14 @@ def added_bytes() -> dict:
 
 
 def measure(frames: int = 600, rounds: int = 3, play_ms: int = 3000) -> dict:
-    from playwright.sync_api import sync_playwright
-
-    server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), functools.partial(_Quiet, directory=str(HTML)))
-    threading.Thread(target=server.serve_forever, daemon=True).start()
-    try:
-        with sync_playwright() as playwright:
-            browser = playwright.chromium.launch(
-                executable_path=str(CHROMIUM), headless=True, args=["--no-sandbox", "--disable-gpu"]
-            )
-            page = browser.new_page(viewport={"width": 1100, "height": 900})
-            page.set_default_timeout(120_000)
-            page.goto(f"http://127.0.0.1:{server.server_address[1]}/{PAGE}", wait_until="load")
-            page.wait_for_function("() => window.thandleFlip3d && window.thandleFlip3d.ready")
-            page.locator(".thandle-flip3d").first.scroll_into_view_if_needed()  # a view starts in sight
-            page.wait_for_function("() => window.thandleFlip3d.instances.length")
-            page.locator(".thandle-flip3d canvas").first.scroll_into_view_if_needed()
-            page.evaluate(_UPDATES_JS, 100)  # warm up the JIT
-            runs = [page.evaluate(_UPDATES_JS, frames) for _ in range(rounds)]
-            whole, intervals = page.evaluate(_PLAYING_JS, play_ms)
-            browser.close()
-    finally:
-        server.shutdown()
+    with open_page(PAGE, viewport={"width": 1100, "height": 900}, timeout_ms=120_000) as page:
+        page.wait_for_function("() => window.thandleFlip3d && window.thandleFlip3d.ready")
+        page.locator(".thandle-flip3d").first.scroll_into_view_if_needed()  # a view starts in sight
+        page.wait_for_function("() => window.thandleFlip3d.instances.length")
+        page.locator(".thandle-flip3d canvas").first.scroll_into_view_if_needed()
+        page.evaluate(_UPDATES_JS, 100)  # warm up the JIT
+        runs = [page.evaluate(_UPDATES_JS, frames) for _ in range(rounds)]
+        whole, intervals = page.evaluate(_PLAYING_JS, play_ms)
     median_ms = statistics.median(runs)
     return {
         f"attitude + scene update per frame, mean of {frames}, median of {rounds} rounds": {
@@ -120,11 +96,8 @@ def measure(frames: int = 600, rounds: int = 3, play_ms: int = 3000) -> dict:
 
 
 def run() -> dict:
-    if not CHROMIUM.exists():
-        return {"3D view": f"skipped: {CHROMIUM} not installed (apt-get install chromium)"}
-    if not (HTML / PAGE).is_file():
-        return {"3D view": f"skipped: no built book at {HTML} (make book)"}
-    return measure()
+    skipped = skip_reason(PAGE)
+    return {"3D view": skipped} if skipped else measure()
 
 
 if __name__ == "__main__":

@@ -10,16 +10,11 @@ that the page measured with
 
 from __future__ import annotations
 
-import functools
-import http.server
 import statistics
-import threading
-from pathlib import Path
 
-from timing import ROOT, print_results
+from book_page import open_page, skip_reason
+from timing import print_results
 
-HTML = ROOT / "_build" / "html"
-CHROMIUM = Path("/usr/bin/chromium")
 PAGE = "chapters/18-explorer.html"
 BUDGET_MS = 16.0
 
@@ -44,31 +39,11 @@ async (count) => {
 """
 
 
-class _Quiet(http.server.SimpleHTTPRequestHandler):
-    def log_message(self, *args) -> None:
-        pass
-
-
 def measure(updates: int = 50, rounds: int = 3) -> dict:
-    from playwright.sync_api import sync_playwright
-
-    server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), functools.partial(_Quiet, directory=str(HTML)))
-    threading.Thread(target=server.serve_forever, daemon=True).start()
-    try:
-        with sync_playwright() as playwright:
-            browser = playwright.chromium.launch(
-                executable_path=str(CHROMIUM), headless=True, args=["--no-sandbox", "--disable-gpu"]
-            )
-            page = browser.new_page(viewport={"width": 1200, "height": 1000})
-            page.goto(f"http://127.0.0.1:{server.server_address[1]}/{PAGE}", wait_until="load")
-            page.wait_for_function(
-                "() => window.thandleExplorer && window.thandleExplorer.ready", timeout=15000
-            )
-            page.evaluate(_MEASURE_JS, 10)  # warm up the JIT
-            runs = [page.evaluate(_MEASURE_JS, updates) for _ in range(rounds)]
-            browser.close()
-    finally:
-        server.shutdown()
+    with open_page(PAGE, viewport={"width": 1200, "height": 1000}) as page:
+        page.wait_for_function("() => window.thandleExplorer && window.thandleExplorer.ready", timeout=15000)
+        page.evaluate(_MEASURE_JS, 10)  # warm up the JIT
+        runs = [page.evaluate(_MEASURE_JS, updates) for _ in range(rounds)]
     medians = [statistics.median(update) for update, _ in runs]
     drawn = [statistics.median(pixels) for _, pixels in runs]
     median_ms = statistics.median(medians)
@@ -86,11 +61,8 @@ def measure(updates: int = 50, rounds: int = 3) -> dict:
 
 
 def run() -> dict:
-    if not CHROMIUM.exists():
-        return {"static explorer": f"skipped: {CHROMIUM} not installed (apt-get install chromium)"}
-    if not (HTML / PAGE).is_file():
-        return {"static explorer": f"skipped: no built book at {HTML} (make book)"}
-    return measure()
+    skipped = skip_reason(PAGE)
+    return {"static explorer": skipped} if skipped else measure()
 
 
 if __name__ == "__main__":
