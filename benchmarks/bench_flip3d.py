@@ -21,7 +21,7 @@ import gzip
 import statistics
 
 from book_page import HTML, open_page, skip_reason
-from timing import print_results
+from timing import from_milliseconds, print_results
 
 PAGE = "chapters/01-intro.html"
 FRAME_GOAL_MS = 2.0
@@ -76,12 +76,10 @@ def measure(frames: int = 600, rounds: int = 3, play_ms: int = 3000) -> dict:
         page.evaluate(_UPDATES_JS, 100)  # warm up the JIT
         runs = [page.evaluate(_UPDATES_JS, frames) for _ in range(rounds)]
         whole, intervals = page.evaluate(_PLAYING_JS, play_ms)
+    update = from_milliseconds(runs)
     median_ms = statistics.median(runs)
     return {
-        f"attitude + scene update per frame, mean of {frames}, median of {rounds} rounds": {
-            "median_s": median_ms / 1e3,
-            "runs_s": [m / 1e3 for m in runs],
-        },
+        f"attitude + scene update per frame, mean of {frames}, median of {rounds} rounds": update,
         f"frame's JavaScript within {FRAME_GOAL_MS:g} ms": median_ms <= FRAME_GOAL_MS,
         "whole frame while playing (update + software WebGL render), median": {
             "median_s": statistics.median(whole) / 1e3 if whole else float("nan"),

@@ -13,7 +13,7 @@ from __future__ import annotations
 import statistics
 
 from book_page import open_page, skip_reason
-from timing import print_results
+from timing import from_milliseconds, print_results
 
 PAGE = "chapters/18-explorer.html"
 BUDGET_MS = 16.0
@@ -48,15 +48,9 @@ def measure(updates: int = 50, rounds: int = 3) -> dict:
     drawn = [statistics.median(pixels) for _, pixels in runs]
     median_ms = statistics.median(medians)
     return {
-        f"update in the page, median of {updates} (performance.now)": {
-            "median_s": median_ms / 1e3,
-            "runs_s": [m / 1e3 for m in medians],
-        },
+        f"update in the page, median of {updates} (performance.now)": from_milliseconds(medians),
         f"update within one frame ({BUDGET_MS:g} ms)": median_ms <= BUDGET_MS,
-        "update and rasterized canvases (getImageData), median": {
-            "median_s": statistics.median(drawn) / 1e3,
-            "runs_s": [m / 1e3 for m in drawn],
-        },
+        "update and rasterized canvases (getImageData), median": from_milliseconds(drawn),
     }
 
 

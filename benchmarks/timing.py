@@ -29,6 +29,17 @@ def median_time(
     return {"median_s": statistics.median(runs), "runs_s": runs}
 
 
+def from_milliseconds(runs_ms: Sequence[float]) -> dict:
+    """A timing as :func:`median_time` gives it, of runs measured in milliseconds (in a page).
+
+    Examples
+    --------
+    >>> from_milliseconds([2.0, 1.0, 4.0])
+    {'median_s': 0.002, 'runs_s': [0.002, 0.001, 0.004]}
+    """
+    return {"median_s": statistics.median(runs_ms) / 1e3, "runs_s": [m / 1e3 for m in runs_ms]}
+
+
 def print_results(results: Mapping[str, object], decimals: int = 2) -> None:
     """One line per result: a timing of :func:`median_time` in ms, anything else (a skip) as it is."""
     for name, value in results.items():
