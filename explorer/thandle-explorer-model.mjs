@@ -928,33 +928,28 @@ export function makeApi(config) {
     }
   }
 
-  function omega(params, times) {
+  /** solution(moments, omega0, times) of the spin that params start, at the checked times;
+   *  what names it in the error message. */
+  function atTimes(params, times, what, solution) {
     try {
       const checked = checkParams(config, params);
       if (checked.error) return { error: checked.error };
       const values = checkTimes(times);
       if (values.error) return values;
       const { moments, omega0 } = explorerSpin(config, checked.values);
-      return torqueFreeExact(moments, omega0, values);
+      return solution(moments, omega0, values);
     } catch (error) {
-      return { error: `could not compute omega(t): ${error && error.message}` };
+      return { error: `could not compute ${what}: ${error && error.message}` };
     }
   }
 
-  function attitude(params, times) {
-    try {
-      const checked = checkParams(config, params);
-      if (checked.error) return { error: checked.error };
-      const values = checkTimes(times);
-      if (values.error) return values;
-      const { moments, omega0 } = explorerSpin(config, checked.values);
-      return attitudeExact(moments, omega0, values);
-    } catch (error) {
-      return { error: `could not compute the attitude: ${error && error.message}` };
-    }
-  }
-
-  return { views, omega, attitude, summary: (params) => views(params).summary ?? null, config };
+  return {
+    views,
+    omega: (params, times) => atTimes(params, times, "omega(t)", torqueFreeExact),
+    attitude: (params, times) => atTimes(params, times, "the attitude", attitudeExact),
+    summary: (params) => views(params).summary ?? null,
+    config,
+  };
 }
 
 // ------------------------------------------------------------------------------------
