@@ -171,3 +171,12 @@ def open_explorer(browser, url: str) -> tuple:
     page.wait_for_function("() => window.thandleExplorer && window.thandleExplorer.ready")
     page.wait_for_load_state("networkidle")
     return page, watch
+
+
+def explorer_at_times(page, function: str, cases: list) -> list:
+    """``window.thandleExplorer[function](params, times)`` in ``page`` for each case
+    (params, times (a numpy array), ...) of ``cases``, in one call into the page."""
+    return page.evaluate(
+        "([name, cases]) => cases.map(([p, t]) => window.thandleExplorer[name](p, t))",
+        [function, [[case[0], case[1].tolist()] for case in cases]],
+    )

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from browser_audit import LOADED_MS, PageWatch, open_explorer
+from browser_audit import LOADED_MS, PageWatch, explorer_at_times, open_explorer
 from scipy.optimize import brentq
 from slider_params import random_params
 
@@ -112,10 +112,7 @@ def test_attitude_agrees_with_orientation_exact_for_100_handles(explorer_page):
     for p in HANDLES:
         views = explorer_views(**p)
         cases.append((p, np.linspace(0.0, two_flips(views), 100), views))
-    got = page.evaluate(
-        "cases => cases.map(([p, t]) => window.thandleExplorer.attitude(p, t))",
-        [[p, t.tolist()] for p, t, _ in cases],
-    )
+    got = explorer_at_times(page, "attitude", cases)
     worst = 0.0
     for (p, t, views), matrices in zip(cases, got):
         assert isinstance(matrices, list), f"{p}: {matrices}"

@@ -15,7 +15,7 @@ import math
 
 import numpy as np
 import pytest
-from browser_audit import PageWatch, open_explorer
+from browser_audit import PageWatch, explorer_at_times, open_explorer
 from slider_params import random_params
 
 from thandle.euler import torque_free_exact
@@ -111,10 +111,7 @@ def test_omega_agrees_with_torque_free_exact_over_two_flips(explorer_page):
             else (2 * motion.period if math.isfinite(motion.period) else 40 * math.pi)
         )
         cases.append((p, np.linspace(0.0, span, 100), views))
-    got = page.evaluate(
-        "cases => cases.map(([p, t]) => window.thandleExplorer.omega(p, t))",
-        [[p, t.tolist()] for p, t, _ in cases],
-    )
+    got = explorer_at_times(page, "omega", cases)
     worst = 0.0
     for (p, t, views), rows in zip(cases, got):
         assert isinstance(rows, list), f"{p}: {rows}"
