@@ -28,7 +28,9 @@
 // number of curves and points) are not written here:
 // they come in `config`, which tools/write_explorer_data.py writes from thandle itself.
 //
-// This module touches no DOM, so node's test runner imports it as it is.
+// This module touches no DOM (element() alone makes nodes, when a page calls it: the
+// explorer and the 3D view share it here, the one module both of them import), so
+// node's test runner imports it as it is.
 
 const EPS = Number.EPSILON; // numpy.finfo(float).eps
 const MACHEP = 1.11022302462515654042e-16; // Cephes' machine epsilon (2^-53)
@@ -367,26 +369,23 @@ export function torqueFreeExact(moments, w0, times) {
     for (let i = 0; i < n; i++) out[i] = [w0[0], w0[1], w0[2]];
     return out;
   }
-  const { p, q, r, amplitude, lam, u0, m, m1, K } = motion;
+  const { lam, u0 } = motion;
   for (let i = 0; i < n; i++) {
-    const u = u0 + lam * (scale * times[i]);
-    let sn;
-    let cn;
-    let dn;
-    if (m === 0.0) {
-      sn = Math.sin(u);
-      cn = Math.cos(u);
-      dn = 1.0;
-    } else {
-      [sn, cn, dn] = jacobi(u, m, m1, K);
-    }
-    const row = [0, 0, 0];
-    row[p] = scale * (amplitude[p] * cn);
-    row[q] = scale * (amplitude[q] * sn);
-    row[r] = scale * (amplitude[r] * dn);
-    out[i] = row;
+    out[i] = omegaAt(motion, u0 + lam * (scale * times[i])).map((w) => scale * w);
   }
   return out;
+}
+
+/** omega [w1, w2, w3] of a non-constant `motion` at the elliptic argument u (thandle.euler._omega_at). */
+function omegaAt(motion, u) {
+  const { p, q, r, amplitude, m, m1, K } = motion;
+  // m = 0: a symmetric body, uniform precession, exact trigonometry
+  const [sn, cn, dn] = m === 0.0 ? [Math.sin(u), Math.cos(u), 1.0] : jacobi(u, m, m1, K);
+  const omega = [0, 0, 0];
+  omega[p] = amplitude[p] * cn;
+  omega[q] = amplitude[q] * sn;
+  omega[r] = amplitude[r] * dn;
+  return omega;
 }
 
 /** Period of omega(t); Infinity on a separatrix (thandle.euler.polhode_period). */
@@ -449,22 +448,9 @@ export function attitudeAt(free, t) {
   if (free.constant) return steadyAttitude(free.w0, t);
   const { moments, motion, J } = free;
   const [a, b, r] = free.axes;
-  const { p, q, amplitude, lam, u0, m, m1, K } = motion;
+  const { p, lam, u0 } = motion;
   const u = u0 + lam * t;
-  let sn;
-  let cn;
-  let dn;
-  if (m === 0.0) {
-    sn = Math.sin(u);
-    cn = Math.cos(u);
-    dn = 1.0;
-  } else {
-    [sn, cn, dn] = jacobi(u, m, m1, K);
-  }
-  const omega = [0, 0, 0];
-  omega[p] = amplitude[p] * cn;
-  omega[q] = amplitude[q] * sn;
-  omega[r] = amplitude[r] * dn;
+  const omega = omegaAt(motion, u);
   const Jb = [moments[0] * omega[0], moments[1] * omega[1], moments[2] * omega[2]];
   const theta = Math.acos(Math.min(Math.max(Jb[r] / J, -1.0), 1.0));
   const psi = Math.atan2(Jb[a], Jb[b]);
@@ -942,31 +928,40 @@ export function makeApi(config) {
     }
   }
 
-  function omega(params, times) {
+  /** solution(moments, omega0, times) of the spin that params start, at the checked times;
+   *  what names it in the error message. */
+  function atTimes(params, times, what, solution) {
     try {
       const checked = checkParams(config, params);
       if (checked.error) return { error: checked.error };
       const values = checkTimes(times);
       if (values.error) return values;
       const { moments, omega0 } = explorerSpin(config, checked.values);
-      return torqueFreeExact(moments, omega0, values);
+      return solution(moments, omega0, values);
     } catch (error) {
-      return { error: `could not compute omega(t): ${error && error.message}` };
+      return { error: `could not compute ${what}: ${error && error.message}` };
     }
   }
 
-  function attitude(params, times) {
-    try {
-      const checked = checkParams(config, params);
-      if (checked.error) return { error: checked.error };
-      const values = checkTimes(times);
-      if (values.error) return values;
-      const { moments, omega0 } = explorerSpin(config, checked.values);
-      return attitudeExact(moments, omega0, values);
-    } catch (error) {
-      return { error: `could not compute the attitude: ${error && error.message}` };
-    }
-  }
+  return {
+    views,
+    omega: (params, times) => atTimes(params, times, "omega(t)", torqueFreeExact),
+    attitude: (params, times) => atTimes(params, times, "the attitude", attitudeExact),
+    summary: (params) => views(params).summary ?? null,
+    config,
+  };
+}
 
-  return { views, omega, attitude, summary: (params) => views(params).summary ?? null, config };
+// ------------------------------------------------------------------------------------
+// the page: the DOM helper of thandle-explorer.mjs and thandle-flip3d.mjs
+
+/** A new <tag> element with the attributes (`text` sets its text) and the children. */
+export function element(tag, attributes = {}, children = []) {
+  const node = document.createElement(tag);
+  for (const [name, value] of Object.entries(attributes)) {
+    if (name === "text") node.textContent = value;
+    else node.setAttribute(name, value);
+  }
+  for (const child of children) node.append(child);
+  return node;
 }
