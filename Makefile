@@ -116,8 +116,16 @@ ALLOW_ROOT := $(if $(filter 0,$(shell id -u)),--allow-root)
 lab: $(STAMP)
 	$(BIN)/jupyter lab --ip=127.0.0.1 --notebook-dir=chapters $(ALLOW_ROOT)
 
+# The explorer chapter as a Voila app on 127.0.0.1 (Voila prints the URL; EXPLORER_PORT, or
+# the next free port after it). Only cell outputs are shown (Voila strips the code), the
+# kernel runs in chapters/ like every chapter's, images are the only files served, and a
+# failing cell shows no traceback. Outputs appear as their cells finish.
+EXPLORER_PORT ?= 8866
 explorer: $(STAMP)
-	$(BIN)/python tools/serve_explorer.py
+	cd chapters && $(CURDIR)/$(BIN)/voila 18-explorer.ipynb --no-browser --port=$(EXPLORER_PORT) \
+	    --Voila.ip=127.0.0.1 --Voila.root_dir=$(CURDIR)/chapters \
+	    '--VoilaConfiguration.file_allowlist=.*\.(png|jpg|gif|svg)' \
+	    --VoilaConfiguration.show_tracebacks=False --VoilaConfiguration.progressive_rendering=True
 
 # What Binder does, here: a fresh venv from binder/ alone executes every chapter.
 # (CI also runs it inside `make test`, via THANDLE_BINDER_CHECK=1.)

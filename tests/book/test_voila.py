@@ -27,11 +27,31 @@ pytestmark = pytest.mark.browser
 
 sys.path.insert(0, str(ROOT / "tools"))
 from kernel_forkserver import reader_environment  # noqa: E402
-from serve_explorer import NOTEBOOK, free_port, url, voila_command  # noqa: E402
 
 from thandle.explorer_model import explorer_views, summary_lines  # noqa: E402
 
 STARTUP_S = 45.0
+
+
+def free_port() -> int:
+    """A TCP port on 127.0.0.1 that nothing listens on right now."""
+    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as probe:
+        probe.bind(("127.0.0.1", 0))
+        return int(probe.getsockname()[1])
+
+
+def explorer_command(port: int) -> str:
+    """The shell command of `make explorer` on ``port``."""
+    done = subprocess.run(
+        ["make", "-s", "-n", "explorer", f"EXPLORER_PORT={port}"],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        check=True,
+    )
+    return done.stdout[done.stdout.index("cd chapters") :]
+
+
 FRAME_IMAGE = "img[id^='_anim_img']"
 FRAME_SLIDER = "input[type='range'][id^='_anim_slider']"
 
@@ -48,14 +68,15 @@ def voila_url(tmp_path_factory):
     log = tmp_path_factory.mktemp("voila") / "voila.log"
     with open(log, "wb") as sink:
         process = subprocess.Popen(
-            voila_command(NOTEBOOK, port),
-            cwd=NOTEBOOK.parent,
+            explorer_command(port),
+            shell=True,
+            cwd=ROOT,
             stdout=sink,
             stderr=subprocess.STDOUT,
             start_new_session=True,
             env=reader_environment(),  # a reader's Voila starts its kernels the ordinary way
         )
-    address = url(port)
+    address = f"http://127.0.0.1:{port}/"
     deadline = time.monotonic() + STARTUP_S
     try:
         while True:

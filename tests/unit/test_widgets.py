@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import io
 import math
-import sys
 
 import numpy as np
 import pytest
@@ -298,16 +297,17 @@ GOOD = explorer_views(3.0, 4.0)
 # make explorer
 
 
-def test_serve_explorer_command_is_loopback_only():
-    sys.path.insert(0, str(ROOT / "tools"))
-    import serve_explorer
+def test_make_explorer_serves_the_explorer_chapter_on_loopback_only():
+    import subprocess
 
-    port = serve_explorer.free_port()
-    command = serve_explorer.voila_command(port=port)
-    assert command[1:3] == ["-m", "voila"] and command[3].endswith("chapters/18-explorer.ipynb")
-    assert "--no-browser" in command and "--Voila.ip=127.0.0.1" in command and f"--port={port}" in command
-    assert serve_explorer.url(port) == f"http://127.0.0.1:{port}/"
-    with pytest.raises(ValueError, match="port"):
-        serve_explorer.voila_command(port=0)
-    with pytest.raises(FileNotFoundError):
-        serve_explorer.voila_command(ROOT / "chapters" / "no-such.ipynb")
+    done = subprocess.run(
+        ["make", "-s", "-n", "explorer", "EXPLORER_PORT=8901"],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        check=True,
+    )
+    command = done.stdout[done.stdout.index("cd chapters") :]
+    assert "/voila 18-explorer.ipynb " in command and "--no-browser" in command
+    assert "--Voila.ip=127.0.0.1" in command and "--port=8901" in command
+    assert "show_tracebacks=False" in command
