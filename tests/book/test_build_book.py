@@ -102,17 +102,11 @@ def _executed(copy: Path) -> list[str]:
     return sorted(line.split()[-1] for line in log.read_text().splitlines()) if log.is_file() else []
 
 
-def test_a_data_file_edit_reexecutes_the_chapters_that_use_it(copy):
-    recorded = json.loads((copy / "_build" / ".chapter-deps.json").read_text())
-    dependents = sorted(chapter for chapter, info in recorded.items() if DATA_FILE in info["data"])
-    assert "chapters/appendix-errata.ipynb" in dependents
-    assert len(dependents) < len(toc_notebooks(copy))
+def _fill(copy: Path) -> list[str]:
+    """Run the cache fill in the copy; the chapters it executed."""
     (copy / "_build" / "executions.log").unlink(missing_ok=True)
-    with (copy / DATA_FILE).open("a") as data:
-        data.write("\n# an edit that changes no slip\n")
-    python = str(VENV / "bin" / "python")
     done = subprocess.run(
-        [python, "tools/execute_chapters.py", "--jobs", "2"],
+        [str(VENV / "bin" / "python"), "tools/execute_chapters.py", "--jobs", "2"],
         cwd=copy,
         env=_env(copy),
         capture_output=True,
@@ -120,7 +114,18 @@ def test_a_data_file_edit_reexecutes_the_chapters_that_use_it(copy):
         timeout=1800,
     )
     assert done.returncode == 0, done.stdout[-3000:] + done.stderr[-3000:]
-    assert _executed(copy) == dependents, done.stdout[-3000:]
+    return _executed(copy)
+
+
+def test_a_data_file_edit_reexecutes_the_chapters_that_use_it(copy):
+    assert _fill(copy) == []  # the records are current: nothing to execute before the edit
+    recorded = json.loads((copy / "_build" / ".chapter-deps.json").read_text())
+    dependents = sorted(chapter for chapter, info in recorded.items() if DATA_FILE in info["data"])
+    assert "chapters/appendix-errata.ipynb" in dependents
+    assert len(dependents) < len(toc_notebooks(copy))
+    with (copy / DATA_FILE).open("a") as data:
+        data.write("\n# an edit that changes no slip\n")
+    assert _fill(copy) == dependents
 
 
 def test_sphinx_in_make_book_executes_no_notebook(copy):
