@@ -23,8 +23,10 @@ entry are in ``tests/book/test_parallel_build.py``.
 The other tools use public APIs only; ``tests/book/nbval_reuse.py`` reads nbval's test
 items (``IPyNbCell``, its ``parent.kernel``), nbval having no other way to run code in a
 chapter's kernel, and is guarded here as well. ``tools/kernel_forkserver.py`` subclasses
-jupyter_client's ``LocalProvisioner`` and sets its documented ``process``, ``pid`` and
-``pgid``.
+jupyter_client's ``LocalProvisioner`` and sets its ``process``, ``pid`` and ``pgid`` (checked
+against :data:`VERIFIED` when it forks a kernel); ``tools/book_fixes.py`` reads the
+``filename``, ``priority`` and ``attributes`` of the script objects in Sphinx's page context
+(checked with Sphinx's version at set-up).
 """
 
 from __future__ import annotations

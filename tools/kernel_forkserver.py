@@ -123,6 +123,9 @@ class ForkedKernelProvisioner(LocalProvisioner):
         plain = kwargs.get("stdin") or kwargs.get("stdout") or (stderr and not quiet)
         if os.environ.get(FORK) != "1" or not forkable(cmd) or plain or kwargs.get("independent"):
             return await super().launch_kernel(cmd, **kwargs)
+        from compat import check_versions
+
+        check_versions(("jupyter_client",))  # it sets LocalProvisioner's process, pid and pgid
         env = dict(kwargs.get("env") or os.environ)
         cwd = str(kwargs.get("cwd") or os.getcwd())
         started, child_end = FORKSERVER.Pipe(duplex=False)
