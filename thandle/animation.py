@@ -23,9 +23,9 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.spatial.transform import Rotation
 
+from ._kernels.euler import orientation
 from ._validation import count, increasing_times, nonzero_vector3, real_array
 from .bodies import THandle, check_handle
-from .euler import _orientation
 
 # SpaceMotion, the record space_motion returns, is importable but not an entry point
 __all__ = ["handle_faces", "space_motion"]
@@ -169,7 +169,7 @@ def space_motion(handle, omega0, t) -> SpaceMotion:
 
 def _space_motion(handle: THandle, w0: np.ndarray, times: np.ndarray) -> SpaceMotion:
     moments = handle.principal_moments()
-    body_to_space, omega = _orientation(moments, w0, times, 1e-12, 1e-14)
+    body_to_space, omega = orientation(moments, w0, times, 1e-12, 1e-14)
     J0 = moments * w0
     up = J0 / np.linalg.norm(J0)
     # secondary: the part of body x1 perpendicular to J goes to +x (x2 if x1 is along J)

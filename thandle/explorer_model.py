@@ -55,11 +55,11 @@ from functools import lru_cache
 
 import numpy as np
 
+from ._kernels.euler import polhode_period, torque_free_exact
 from ._moments import EQUAL_MOMENTS_RTOL
 from ._validation import body_axis, fraction, nonzero_number, positive_number
 from .bodies import moments_from_ratios
 from .book import STEEL_DENSITY
-from .euler import _polhode_period, _torque_free_exact
 from .flip import _flip_interval_estimate, _perturbed_spin
 from .polhode import fixed_points, polhode_family, separatrices
 from .stability import _axis_stability, intermediate_axis_map
@@ -313,7 +313,7 @@ def _motion_views(body: BodyViews, k: int, eps: float, spin: float) -> MotionVie
     toward = max(others, key=lambda j: moments[j - 1])
     omega0 = _perturbed_spin(k, toward, spin, eps)  # the same tip for every axis spun about
     status = _axis_stability(moments, k, spin, RTOL)
-    period = _polhode_period(moments, omega0)
+    period = polhode_period(moments, omega0)
     flip_interval = predicted = None
     if status.kind == "unstable":
         flip_interval = 0.5 * period
@@ -325,7 +325,7 @@ def _motion_views(body: BodyViews, k: int, eps: float, spin: float) -> MotionVie
         window = 20.0 * 2 * math.pi / abs(spin)
     window = min(window, _MAX_WINDOW / abs(spin))
     t = np.linspace(0.0, window, _TIME_POINTS)
-    omega = _torque_free_exact(moments, omega0, t)
+    omega = torque_free_exact(moments, omega0, t)
     J = moments * omega
     trajectory = J / np.sqrt(np.sum(J[0] * omega[0]))  # J / sqrt(2T)
     if flip_interval is not None:

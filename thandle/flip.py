@@ -46,6 +46,7 @@ import math
 import numpy as np
 from scipy.optimize import brentq
 
+from ._kernels.euler import polhode_period, torque_free_exact
 from ._moments import EQUAL_MOMENTS_RTOL, is_steady_spin, middle_axis_index
 from ._validation import (
     body_axis,
@@ -57,7 +58,6 @@ from ._validation import (
     principal_moments_array,
     real_array,
 )
-from .euler import _polhode_period, _torque_free_exact
 from .stability import _axis_stability
 
 __all__ = [
@@ -186,7 +186,7 @@ def _flip_interval(moments: np.ndarray, w0: np.ndarray) -> float:
     """:func:`flip_interval` on checked arguments: inf for steady spin (nothing flips)."""
     if is_steady_spin(moments, w0):
         return math.inf
-    return 0.5 * _polhode_period(moments, w0)
+    return 0.5 * polhode_period(moments, w0)
 
 
 def flip_times(I, omega0, t_max) -> np.ndarray:
@@ -228,12 +228,12 @@ def _flip_times(moments: np.ndarray, q: int, w0: np.ndarray, t_max: float) -> np
         return np.empty(0)
 
     def component(time: float) -> float:
-        return float(_torque_free_exact(moments, w0, np.array([time]))[0, q])
+        return float(torque_free_exact(moments, w0, np.array([time]))[0, q])
 
     # exactly one zero of omega_q in every interval of length `interval`; the grid
     # reaches a little beyond one interval so rounding cannot push the zero outside
     grid = np.linspace(0.0, 1.05 * interval, 211)
-    values = _torque_free_exact(moments, w0, grid)[:, q]
+    values = torque_free_exact(moments, w0, grid)[:, q]
     start = 1 if values[0] == 0.0 else 0  # a zero at t = 0 is not a flip after t = 0
     first = None
     for index in range(start + 1, grid.size):

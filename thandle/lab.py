@@ -42,6 +42,7 @@ import numpy as np
 from scipy.optimize import least_squares
 from scipy.spatial.transform import Rotation
 
+from ._kernels.euler import torque_free_exact
 from ._validation import (
     choice,
     count,
@@ -54,7 +55,6 @@ from ._validation import (
     real_array,
     text,
 )
-from .euler import _torque_free_exact
 
 __all__ = [
     "Recording",
@@ -682,7 +682,7 @@ class FreeRotationFit:
         if not 0 <= interval < len(self.intervals):
             raise ValueError(f"interval must be from 0 to {len(self.intervals) - 1}, got {interval!r}")
         start = float(self.intervals[interval, 0])
-        principal = _torque_free_exact(self.moments, self.axes.T @ self.omega0[interval], times - start)
+        principal = torque_free_exact(self.moments, self.axes.T @ self.omega0[interval], times - start)
         return principal @ self.axes.T + self.bias
 
 
@@ -708,7 +708,7 @@ class _Model:
     def residuals(self, x: np.ndarray) -> np.ndarray:
         moments, omega0, bias, axes = self.unpack(x)
         parts = [
-            (_torque_free_exact(moments, w0, tau) @ axes.T + bias - measured).ravel()
+            (torque_free_exact(moments, w0, tau) @ axes.T + bias - measured).ravel()
             for w0, (tau, measured) in zip(omega0, self.segments)
         ]
         return np.concatenate(parts)
@@ -1167,9 +1167,9 @@ def _simulate(moments, releases, durations, rate, noise, bias, jitter, decay, th
 def _drag_flight(moments: np.ndarray, w0: np.ndarray, elapsed: np.ndarray, decay: float) -> np.ndarray:
     """Exact omega of a free body with linear drag ``-decay omega``, from ``w0`` (principal axes)."""
     if decay == 0.0:
-        return _torque_free_exact(moments, w0, elapsed)
+        return torque_free_exact(moments, w0, elapsed)
     scale = np.exp(-decay * elapsed)
-    return scale[:, None] * _torque_free_exact(moments, w0, -np.expm1(-decay * elapsed) / decay)
+    return scale[:, None] * torque_free_exact(moments, w0, -np.expm1(-decay * elapsed) / decay)
 
 
 #: The simulated phone of the book's example recording: its edges (m) and its principal

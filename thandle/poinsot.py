@@ -45,14 +45,15 @@ True
 from __future__ import annotations
 
 import math
-from typing import Any, NamedTuple
+from typing import Any
 
 import numpy as np
 from scipy.spatial.transform import Rotation
-from scipy.special import elliprf, elliprj
 
+from ._kernels import poinsot as kernel
+from ._kernels.euler import jacobi_parameters, parity
+from ._kernels.poinsot import FreeMotion
 from ._validation import nonzero_vector3, principal_moments_array, real_array
-from .euler import JacobiParameters, _jacobi, _motion, _omega_at, _parity
 
 __all__ = [
     "herpolhode",
@@ -65,25 +66,15 @@ __all__ = [
 
 
 # --------------------------------------------------------------------------------------
-# validation and the trusted description of one motion
+# the argument check shared with thandle.plotting.poinsot
 
 
-class _Free(NamedTuple):
-    """A checked motion with a finite period, and the frame of its Euler angles."""
-
-    moments: np.ndarray
-    omega0: np.ndarray
-    motion: JacobiParameters
-    axes: tuple[int, int, int]  # (a, b, r): right-handed, r the axis the polhode encircles
-    J: float  # |J|, kg m^2/s
-    T: float  # kinetic energy, J
-    period: float  # s
-
-
-def _check(I: Any, omega0: Any) -> _Free:
+def check_free_motion(I: Any, omega0: Any) -> FreeMotion:
+    """``I`` and ``omega0`` checked, as the motion the kernels of this module take: it must
+    have a finite period (not a steady spin, not on a separatrix)."""
     moments = principal_moments_array("I", I)
     w0 = nonzero_vector3("omega0", omega0)
-    motion = _motion(moments, w0)
+    motion = jacobi_parameters(moments, w0)
     if motion.m1 == 0.0:
         raise ValueError(
             f"omega0 = {omega0!r} lies on a separatrix of I = {I!r} (|J|^2 = 2 T I_mid, steady spin about"
@@ -96,131 +87,10 @@ def _check(I: Any, omega0: Any) -> _Free:
             "the polhode is a point and the motion has no period"
         )
     p, q, r = motion.p, motion.q, motion.r
-    a, b = (p, q) if _parity(p, q, r) == 1 else (q, p)
+    a, b = (p, q) if parity(p, q, r) == 1 else (q, p)
     J = float(np.linalg.norm(moments * w0))
     T = 0.5 * float(np.sum(moments * w0 * w0))
-    return _Free(moments, w0, motion, (a, b, r), J, T, 4.0 * motion.K / motion.lam)
-
-
-def _body_omega(free: _Free, t: np.ndarray) -> np.ndarray:
-    """Exact body-frame omega(t) (the kernel of torque_free_exact, arguments trusted)."""
-    motion = free.motion
-    return _omega_at(motion, motion.u0 + motion.lam * t)
-
-
-def _third_kind_parameter(free: _Free) -> float:
-    """n = -m (I_r a_r)^2 / (I_p a_p)^2 <= 0, the characteristic of the integral in phi(t)."""
-    motion, moments = free.motion, free.moments
-    p, r = motion.p, motion.r
-    return -motion.m * (moments[r] * motion.amplitude[r]) ** 2 / (moments[p] * motion.amplitude[p]) ** 2
-
-
-def _third_kind(free: _Free, u: np.ndarray) -> np.ndarray:
-    """G(u) = int_0^u dv / (1 - n sn^2 v), n <= 0 (see _third_kind_parameter), for any real u.
-
-    With u = F(phi|m) this is Legendre's incomplete integral of the third kind
-    Pi(n; phi|m). The integrand has period 2K, so G(u + 2K) = G(u) + 2 Pi(n|m) and
-    u is first reduced to w = u - 2 j K in [-K, K]. There sn w = sin phi and
-    cn w = cos phi >= 0, and Carlson's symmetric integrals (DLMF 19.25.14) give, to a
-    few rounding units for every n <= 0 and m < 1,
-
-        Pi(n; phi|m) = s R_F(c^2, d^2, 1) + (n/3) s^3 R_J(c^2, d^2, 1, 1 - n s^2),
-        s, c, d = sn w, cn w, dn w,
-
-    and Pi(n|m) = R_F(0, 1 - m, 1) + (n/3) R_J(0, 1 - m, 1, 1 - n). As two moments
-    approach each other n -> -infinity and the integrand becomes a narrow peak at the
-    zeros of sn; these forms have no difficulty there.
-    """
-    motion = free.motion
-    u = np.asarray(u, dtype=float)
-    if motion.m == 0.0:
-        return u.copy()
-    n = _third_kind_parameter(free)
-    K = motion.K
-    turns = np.round(u / (2.0 * K))
-    w = u - 2.0 * K * turns
-    sn, cn, dn = _jacobi(w, motion.m, motion.m1, K)
-    cn = np.maximum(cn, 0.0)  # cn >= 0 on [-K, K]; a rounding unit below zero at the ends
-    s2 = sn * sn
-    partial = sn * elliprf(cn * cn, dn * dn, 1.0) + (n / 3.0) * sn * s2 * elliprj(
-        cn * cn, dn * dn, 1.0, 1.0 - n * s2
-    )
-    complete = float(elliprf(0.0, motion.m1, 1.0) + (n / 3.0) * elliprj(0.0, motion.m1, 1.0, 1.0 - n))
-    return 2.0 * complete * turns + partial
-
-
-def _angles(free: _Free, t: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """Euler angles (phi, theta, psi) with phi(0) = 0, and the body omega(t)."""
-    moments, motion = free.moments, free.motion
-    a, b, r = free.axes
-    omega = _body_omega(free, t)
-    Jb = moments * omega
-    theta = np.arccos(np.clip(Jb[:, r] / free.J, -1.0, 1.0))
-    psi = np.arctan2(Jb[:, a], Jb[:, b])
-    u = motion.u0 + motion.lam * t
-    coefficient = free.J * (moments[r] - moments[motion.p]) / (moments[r] * moments[motion.p] * motion.lam)
-    phi = free.J * t / moments[r] + coefficient * (
-        _third_kind(free, u) - _third_kind(free, np.array([motion.u0]))[0]
-    )
-    return phi, theta, psi, omega
-
-
-def _frame(free: _Free) -> np.ndarray:
-    """Rows: the space axes X, Y, Z (Z along J) in space components (= body at t = 0)."""
-    a, b, r = free.axes
-    Jhat = free.moments * free.omega0 / free.J
-    e_r = np.eye(3)[r]
-    X = np.cross(Jhat, e_r)
-    X /= np.linalg.norm(X)
-    return np.stack([X, np.cross(Jhat, X), Jhat])
-
-
-def _rotations(free: _Free, t: np.ndarray) -> tuple[Rotation, np.ndarray, np.ndarray]:
-    """Body -> space rotations R(t) (R(0) = identity), phi(t) and body omega(t)."""
-    a, b, r = free.axes
-    phi, theta, psi, omega = _angles(free, t)
-    to_abr = Rotation.from_matrix(np.eye(3)[[a, b, r]])  # body components -> (a, b, r) components
-    to_J = Rotation.from_euler("ZXZ", np.column_stack([phi, theta, psi])) * to_abr
-    frame = Rotation.from_matrix(_frame(free))  # space components -> J-frame components
-    return frame.inv() * to_J, phi, omega
-
-
-def _herpolhode(free: _Free, t: np.ndarray) -> np.ndarray:
-    """(X, Y) of the space-frame omega(t) on the invariable plane (see herpolhode)."""
-    rotation, _, omega = _rotations(free, t)
-    return rotation.apply(omega) @ _frame(free)[:2].T
-
-
-def _montgomery(free: _Free) -> float:
-    """Delta phi over one period in closed form: |J| P / I_r + C 4 Pi(n|m) (mpmath)."""
-    import mpmath
-
-    moments, motion = free.moments, free.motion
-    p, r = motion.p, motion.r
-    coefficient = free.J * (moments[r] - moments[p]) / (moments[r] * moments[p] * motion.lam)
-    if motion.m == 0.0:
-        third = math.pi / 2.0
-    else:
-        n = _third_kind_parameter(free)
-        with mpmath.workdps(30):
-            third = float(mpmath.ellippi(n, mpmath.mpf(1) - mpmath.mpf(motion.m1)))
-    total = free.J * free.period / moments[r] + 4.0 * coefficient * third
-    return float(total % (2.0 * math.pi))
-
-
-def _solid_angle(free: _Free) -> float:
-    """Omega by the periodic trapezoidal rule (spectrally accurate) over one period."""
-    moments, motion = free.moments, free.motion
-    a, b, r = free.axes
-    size = 1 << max(8, math.ceil(math.log2(128.0 * (motion.K + 1.0))))
-    t = np.arange(size) * (free.period / size)
-    omega = _body_omega(free, t)
-    Jb = moments * omega
-    dJ = np.cross(Jb, omega)  # dJ/dt in the body
-    s = 1.0 if Jb[0, r] > 0 else -1.0
-    rate = (Jb[:, a] * dJ[:, b] - Jb[:, b] * dJ[:, a]) / (Jb[:, a] ** 2 + Jb[:, b] ** 2)
-    integrand = (1.0 - s * Jb[:, r] / free.J) * s * rate
-    return float(integrand.mean() * free.period)
+    return FreeMotion(moments, w0, motion, (a, b, r), J, T, 4.0 * motion.K / motion.lam)
 
 
 # --------------------------------------------------------------------------------------
@@ -297,9 +167,9 @@ def orientation_exact(I, omega0, t) -> Rotation:
     >>> bool(np.max((R_exact.inv() * R_num).magnitude()) < 1e-9)
     True
     """
-    free = _check(I, omega0)
+    free = check_free_motion(I, omega0)
     times = real_array("t", t, shape=(None,))
-    return _rotations(free, times)[0]
+    return kernel.rotations(free, times)[0]
 
 
 def herpolhode(I, omega0, t) -> np.ndarray:
@@ -342,9 +212,9 @@ def herpolhode(I, omega0, t) -> np.ndarray:
     >>> r = np.hypot(h[:, 0], h[:, 1]); bool(0.0 < r.min() < r.max())
     True
     """
-    free = _check(I, omega0)
+    free = check_free_motion(I, omega0)
     times = real_array("t", t, shape=(None,))
-    return _herpolhode(free, times)
+    return kernel.herpolhode(free, times)
 
 
 def montgomery_phase(I, omega0) -> float:
@@ -394,7 +264,7 @@ def montgomery_phase(I, omega0) -> float:
     >>> bool(np.isclose(dchi, (np.hypot(1.0, 3.0) * 2 * np.pi / 1.0) % (2 * np.pi)))
     True
     """
-    return _montgomery(_check(I, omega0))
+    return kernel.montgomery_phase(check_free_motion(I, omega0))
 
 
 def solid_angle(I, omega0) -> float:
@@ -434,7 +304,7 @@ def solid_angle(I, omega0) -> float:
     >>> bool(np.isclose(abs(solid_angle([1.0, 1.0, 1.5], w0)), 2 * np.pi * (1 - np.cos(beta))))
     True
     """
-    return _solid_angle(_check(I, omega0))
+    return kernel.solid_angle(check_free_motion(I, omega0))
 
 
 def twist_angle(I, omega0) -> float:
@@ -490,7 +360,7 @@ def twist_angle(I, omega0) -> float:
     >>> bool(0.0 < np.pi - twist < 1e-2)
     True
     """
-    free = _check(I, omega0)
+    free = check_free_motion(I, omega0)
     if len(set(free.moments.tolist())) < 3:
         raise ValueError(
             f"I must hold three distinct moments for a twist (no middle axis, no flip), got {I!r}"

@@ -15,6 +15,7 @@ import math
 
 import numpy as np
 
+from .._kernels.poinsot import herpolhode, rotations, space_frame
 from .._validation import (
     count,
     positive_number,
@@ -22,7 +23,7 @@ from .._validation import (
     real_array,
     text,
 )
-from ..poinsot import _check, _frame, _herpolhode, _rotations
+from ..poinsot import check_free_motion
 from ..polhode import _ellipsoid_mesh, _polhode, separatrices
 from ..stability import classify_axes
 from .animation import animation_html
@@ -150,14 +151,14 @@ def plot_herpolhode(I, omega0, duration, n=3000, figsize=(5.2, 5.0)):
     >>> fig.axes[0].get_aspect()
     1.0
     """
-    free = _check(I, omega0)
+    free = check_free_motion(I, omega0)
     duration = positive_number("duration", duration)
     n = count("n", n, 2)
     t = np.linspace(0.0, duration, n)
-    points = _herpolhode(free, t)
+    points = herpolhode(free, t)
     period = free.period
     radius = np.hypot(points[:, 0], points[:, 1])
-    one_period = np.hypot(*_herpolhode(free, np.linspace(0.0, period, 2001)).T)
+    one_period = np.hypot(*herpolhode(free, np.linspace(0.0, period, 2001)).T)
     fig, ax = new_figure(figsize=figsize)
     angle = np.linspace(0.0, 2 * np.pi, 400)
     for index, r in enumerate((one_period.min(), one_period.max())):
@@ -279,22 +280,22 @@ def rolling_funcanimation(
     from matplotlib.figure import Figure
     from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
-    free = _check(I, omega0)
+    free = check_free_motion(I, omega0)
     duration = positive_number("duration", duration)
     frames = count("frames", frames, 2)
     fps = count("fps", fps, 1)
 
     t = np.linspace(0.0, duration, frames)
     fine = np.union1d(t, np.linspace(0.0, duration, max(600, 10 * frames)))
-    rotation, _, omega = _rotations(free, fine)
-    display = _frame(free)  # space -> display (X, Y, J-hat)
+    rotation, _, omega = rotations(free, fine)
+    display = space_frame(free)  # space -> display (X, Y, J-hat)
     matrices = display @ rotation.as_matrix()  # body -> display, one per time
     tip = np.einsum("nij,nj->ni", matrices, omega)  # omega in the display frame
     index = np.searchsorted(fine, t)
     height = 2 * free.T / free.J
     semi = np.sqrt(2 * free.T / free.moments)
     extent = 1.1 * float(semi.max())
-    polhode_body = _rotations(free, np.linspace(0.0, free.period, 300))[2]
+    polhode_body = rotations(free, np.linspace(0.0, free.period, 300))[2]
 
     fig = Figure(figsize=figsize, dpi=dpi)
     ax = fig.add_axes((0.0, 0.0, 1.0, 0.92), projection="3d")
