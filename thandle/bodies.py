@@ -17,6 +17,7 @@ from functools import cached_property
 
 import numpy as np
 
+from ._kernels import bodies as kernel
 from ._moments import EQUAL_MOMENTS_RTOL, middle_axis_index
 from ._validation import body_axis, nonnegative_number, positive_array, positive_number, real_array
 
@@ -335,13 +336,4 @@ def moments_from_ratios(a, b) -> np.ndarray:
         a, b = np.broadcast_arrays(a, b)
     except ValueError:
         raise ValueError(f"a and b must broadcast to one shape, got shapes {a.shape} and {b.shape}") from None
-    return _moments_from_ratios(a, b)
-
-
-def _moments_from_ratios(a, b) -> np.ndarray:
-    """:func:`moments_from_ratios` on checked arguments (positive floats or arrays that broadcast)."""
-    common = a**4 + 4 * a**3 * b + 3 * a**2 * (4 * b + 1)
-    i1 = (common + a * b * (b**2 + 18) + b**2 * (b**2 + 3)) / (a + b)
-    i2 = (common + 21 * a * b + 6 * b**2) / (a + b)
-    i3 = 6 * a + b**3 + 3 * b
-    return np.stack([i1, i2, i3])
+    return kernel.moments_from_ratios(a, b)

@@ -55,14 +55,14 @@ from functools import lru_cache
 
 import numpy as np
 
+from ._kernels.bodies import moments_from_ratios
 from ._kernels.euler import polhode_period, torque_free_exact
+from ._kernels.stability import axis_stability, intermediate_axis_map
 from ._moments import EQUAL_MOMENTS_RTOL
 from ._validation import body_axis, fraction, nonzero_number, positive_number
-from .bodies import moments_from_ratios
 from .book import STEEL_DENSITY
 from .flip import _flip_interval_estimate, _perturbed_spin
 from .polhode import fixed_points, polhode_family, separatrices
-from .stability import _axis_stability, intermediate_axis_map
 
 # BodyViews, MotionViews and ExplorerViews are the return types; they are built by
 # the functions below, not by callers, so they are not part of __all__.
@@ -211,9 +211,10 @@ def _body_views(a: float, b: float, R: float) -> BodyViews:
     # moments_from_ratios is in units of pi mu R^5 / 12; products, not powers, so that the
     # JavaScript port (explorer/thandle-explorer-model.mjs) rounds the same way
     scale = _DENSITY * math.pi * (r * r * r * r * r) / 12
-    moments = moments_from_ratios(a, b) * scale
+    ratios = np.asarray(a, dtype=float), np.asarray(b, dtype=float)  # as thandle.bodies passes them
+    moments = moments_from_ratios(*ratios) * scale
     mass = _DENSITY * math.pi * (r * r * r) * (a + b)  # mu pi R^2 (H1 + H2)
-    code = int(intermediate_axis_map(a, b, rtol=RTOL))
+    code = int(intermediate_axis_map(*ratios, rtol=RTOL))
     equal_pair = None
     if code == 0:
         order = np.argsort(moments)
@@ -312,10 +313,10 @@ def _motion_views(body: BodyViews, k: int, eps: float, spin: float) -> MotionVie
     others = [j for j in (1, 2, 3) if j != k]
     toward = max(others, key=lambda j: moments[j - 1])
     omega0 = _perturbed_spin(k, toward, spin, eps)  # the same tip for every axis spun about
-    status = _axis_stability(moments, k, spin, RTOL)
+    kind, rate, _ = axis_stability(moments, k, spin, RTOL)
     period = polhode_period(moments, omega0)
     flip_interval = predicted = None
-    if status.kind == "unstable":
+    if kind == "unstable":
         flip_interval = 0.5 * period
         predicted = _flip_interval_estimate(moments, k, toward, spin, eps)
         window = _WINDOW * flip_interval
@@ -338,12 +339,12 @@ def _motion_views(body: BodyViews, k: int, eps: float, spin: float) -> MotionVie
         toward=toward,
         epsilon=eps,
         spin=spin,
-        kind=status.kind,
+        kind=kind,
         omega0=_frozen(omega0),
         period=float(period),
         flip_interval=flip_interval,
         predicted_interval=predicted,
-        growth_rate=status.rate,
+        growth_rate=rate,
         flip_times=_frozen(flips),
         t=_frozen(t),
         omega=_frozen(omega),

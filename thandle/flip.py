@@ -47,6 +47,7 @@ import numpy as np
 from scipy.optimize import brentq
 
 from ._kernels.euler import polhode_period, torque_free_exact
+from ._kernels.stability import axis_stability
 from ._moments import EQUAL_MOMENTS_RTOL, is_steady_spin, middle_axis_index
 from ._validation import (
     body_axis,
@@ -58,7 +59,6 @@ from ._validation import (
     principal_moments_array,
     real_array,
 )
-from .stability import _axis_stability
 
 __all__ = [
     "middle_axis",
@@ -293,7 +293,7 @@ def _flip_interval_estimate(moments: np.ndarray, q: int, j: int, omega: float, e
     """:func:`flip_interval_estimate` on checked arguments (q the middle axis, j another, 1-based)."""
     k = 6 - q - j
     Iq, Ij, Ik = moments[q - 1], moments[j - 1], moments[k - 1]
-    rate = _axis_stability(moments, q, omega, EQUAL_MOMENTS_RTOL).rate
+    _, rate, _ = axis_stability(moments, q, omega, EQUAL_MOMENTS_RTOL)
     C = 4.0 * math.sqrt(Iq * (Iq - Ik) / (Ij * (Ij - Ik)))
     return 2.0 / rate * math.log(C / eps)
 

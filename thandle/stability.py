@@ -10,6 +10,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ._kernels import stability as kernel
 from ._moments import EQUAL_MOMENTS_RTOL, middle_axes
 from ._validation import (
     body_axis,
@@ -22,7 +23,7 @@ from ._validation import (
     real_array,
     real_number,
 )
-from .bodies import _moments_from_ratios, moments_from_ratios
+from .bodies import moments_from_ratios
 
 # AxisStability (the record axis_stability returns) is importable but, as a result
 # record rather than an entry point, not listed here.
@@ -58,11 +59,6 @@ def intermediate_axis_map(a, b, rtol: float = EQUAL_MOMENTS_RTOL) -> np.ndarray:
     """
     rtol = nonnegative_number("rtol", rtol)
     return middle_axes(moments_from_ratios(a, b), rtol) + 1
-
-
-def _intermediate_axis_map(a, b, rtol: float = EQUAL_MOMENTS_RTOL) -> np.ndarray:
-    """:func:`intermediate_axis_map` on checked arguments (positive, broadcasting a and b)."""
-    return middle_axes(_moments_from_ratios(a, b), rtol) + 1
 
 
 @dataclass(frozen=True)
@@ -185,19 +181,7 @@ def axis_stability(I, axis: int, omega0: float = 1.0, rtol: float = EQUAL_MOMENT
     k = body_axis("axis", axis)
     omega0 = nonzero_number("omega0", omega0)
     rtol = nonnegative_number("rtol", rtol)
-    return _axis_stability(moments, k, omega0, rtol)
-
-
-def _axis_stability(moments: np.ndarray, k: int, omega0: float, rtol: float) -> AxisStability:
-    """:func:`axis_stability` on checked arguments (k is 1, 2 or 3)."""
-    i, j = (m for m in range(3) if m != k - 1)
-    Ik, Ii, Ij = moments[k - 1], moments[i], moments[j]
-    lambda_squared = omega0**2 * (Ik - Ii) * (Ij - Ik) / (Ii * Ij)
-    spread = rtol * moments.max()
-    if abs(Ik - Ii) <= spread or abs(Ik - Ij) <= spread:
-        return AxisStability(k, "degenerate", 0.0, 0.0)
-    kind = "unstable" if lambda_squared > 0 else "stable"
-    return AxisStability(k, kind, float(np.sqrt(abs(lambda_squared))), float(lambda_squared))
+    return AxisStability(k, *kernel.axis_stability(moments, k, omega0, rtol))
 
 
 def classify_axes(
@@ -227,7 +211,7 @@ def classify_axes(
     moments = principal_moments_array("I", I)
     omega0 = nonzero_number("omega0", omega0)
     rtol = nonnegative_number("rtol", rtol)
-    return tuple(_axis_stability(moments, k, omega0, rtol) for k in (1, 2, 3))
+    return tuple(AxisStability(k, *kernel.axis_stability(moments, k, omega0, rtol)) for k in (1, 2, 3))
 
 
 def fit_growth_rate(t, x, lower: float, upper: float) -> float:

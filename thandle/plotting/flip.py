@@ -113,6 +113,7 @@ def plot_flip_scaling(I, epsilon, spins, spin=1.0, spin_epsilons=(1e-2, 1e-4, 1e
     >>> fig.axes[0].get_xlabel(), fig.axes[1].get_xscale()
     ('$\\ln(1/\\varepsilon)$', 'log')
     """
+    from .._kernels.stability import axis_stability
     from .._moments import EQUAL_MOMENTS_RTOL
     from ..flip import (
         _distinct_moments,
@@ -122,7 +123,6 @@ def plot_flip_scaling(I, epsilon, spins, spin=1.0, spin_epsilons=(1e-2, 1e-4, 1e
         _perturbed_spin,
         _toward,
     )
-    from ..stability import _axis_stability
 
     moments, middle = _distinct_moments(I)
     eps = real_array("epsilon", epsilon, shape=(None,))
@@ -145,7 +145,7 @@ def plot_flip_scaling(I, epsilon, spins, spin=1.0, spin_epsilons=(1e-2, 1e-4, 1e
     firsts = np.array([_flip_times(moments, middle, w0, 2 * T)[0] for w0, T in zip(starts, intervals)])
     fine = np.geomspace(eps.min(), eps.max(), 50)
     estimate = np.array([_flip_interval_estimate(moments, q, j, spin, e) for e in fine])
-    rate = _axis_stability(moments, q, spin, EQUAL_MOMENTS_RTOL).rate
+    _, rate, _ = axis_stability(moments, q, spin, EQUAL_MOMENTS_RTOL)
 
     fig, (left, right) = new_figure(1, 2, figsize=(7.2, 3.4))
     x = np.log(1.0 / eps)

@@ -356,7 +356,7 @@ def intermediate_axis_figure(
     >>> fig.axes[0].get_xlabel()
     '$a = H_1/R$'
     """
-    from ..stability import _intermediate_axis_map
+    from .._kernels.stability import intermediate_axis_map
 
     a_max = positive_number("a_max", a_max)
     b_max = positive_number("b_max", b_max)
@@ -371,7 +371,7 @@ def intermediate_axis_figure(
     fig, ax = new_figure(figsize=figsize)
     a = (np.arange(n) + 0.5) * a_max / n
     b = (np.arange(n) + 0.5) * b_max / n
-    regions = _intermediate_axis_map(a[None, :], b[:, None])  # positive: from a_max, b_max
+    regions = intermediate_axis_map(a[None, :], b[:, None])  # positive: from a_max, b_max
     cmap = ListedColormap(["white", AXIS_COLORS[1], AXIS_COLORS[2], AXIS_COLORS[3]])
     ax.imshow(
         regions,
@@ -421,7 +421,7 @@ def intermediate_axis_figure(
                 label=f"asymptote $b = {slope:.3f}\\,a + {intercept:.3f}$",
             )
         )
-    for (a_point, b_point), axis in zip(points, _intermediate_axis_map(*points.T).tolist()):
+    for (a_point, b_point), axis in zip(points, intermediate_axis_map(*points.T).tolist()):
         width, height = sketch_size * a_max, sketch_size * b_max
         inset = ax.inset_axes(
             (a_point - width / 2, b_point - height / 2, width, height), transform=ax.transData
@@ -468,7 +468,7 @@ def region_handles_figure(points, figsize=None):
     >>> [ax.get_title() for ax in fig.axes]
     ['a = 5, b = 0.8\n$x_1$ intermediate', 'a = 7, b = 4\n$x_2$ intermediate']
     """
-    from ..stability import _intermediate_axis_map
+    from .._kernels.stability import intermediate_axis_map
 
     points = positive_array("points", points, shape=(None, 2))
     if len(points) == 0:
@@ -479,7 +479,7 @@ def region_handles_figure(points, figsize=None):
     axes = np.atleast_1d(axes)
     handles = [THandle.from_ratios(float(a), float(b)) for a, b in points]
     reach = max(0.55 * h.extent for h in handles)
-    for ax, handle, (a, b), axis in zip(axes, handles, points, _intermediate_axis_map(*points.T).tolist()):
+    for ax, handle, (a, b), axis in zip(axes, handles, points, intermediate_axis_map(*points.T).tolist()):
         colour = AXIS_COLORS.get(axis, "#BBBBBB")
         _draw_handle(ax, handle, "front", (0.0, 0.0), 1.0, False, True, False, colour)
         name = f"$x_{axis}$ intermediate" if axis else "degenerate"
