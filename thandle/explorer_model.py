@@ -57,12 +57,12 @@ import numpy as np
 
 from ._kernels.bodies import moments_from_ratios
 from ._kernels.euler import polhode_period, torque_free_exact
+from ._kernels.flip import flip_interval_estimate, perturbed_spin
+from ._kernels.polhode import fixed_points, polhode_family, separatrices
 from ._kernels.stability import axis_stability, intermediate_axis_map
 from ._moments import EQUAL_MOMENTS_RTOL
 from ._validation import body_axis, fraction, nonzero_number, positive_number
 from .book import STEEL_DENSITY
-from .flip import _flip_interval_estimate, _perturbed_spin
-from .polhode import fixed_points, polhode_family, separatrices
 
 # BodyViews, MotionViews and ExplorerViews are the return types; they are built by
 # the functions below, not by callers, so they are not part of __all__.
@@ -312,13 +312,13 @@ def _motion_views(body: BodyViews, k: int, eps: float, spin: float) -> MotionVie
     moments = np.asarray(body.moments)
     others = [j for j in (1, 2, 3) if j != k]
     toward = max(others, key=lambda j: moments[j - 1])
-    omega0 = _perturbed_spin(k, toward, spin, eps)  # the same tip for every axis spun about
+    omega0 = perturbed_spin(k, toward, spin, eps)  # the same tip for every axis spun about
     kind, rate, _ = axis_stability(moments, k, spin, RTOL)
     period = polhode_period(moments, omega0)
     flip_interval = predicted = None
     if kind == "unstable":
         flip_interval = 0.5 * period
-        predicted = _flip_interval_estimate(moments, k, toward, spin, eps)
+        predicted = flip_interval_estimate(moments, k, toward, spin, eps)
         window = _WINDOW * flip_interval
     elif math.isfinite(period):
         window = _WINDOW * period

@@ -41,14 +41,10 @@ array([1.e-06, 1.e+00, 0.e+00])
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
-from scipy.optimize import brentq
 
-from ._kernels.euler import polhode_period, torque_free_exact
-from ._kernels.stability import axis_stability
-from ._moments import EQUAL_MOMENTS_RTOL, is_steady_spin, middle_axis_index
+from ._kernels import flip as kernel
+from ._moments import middle_axis_index
 from ._validation import (
     body_axis,
     fraction,
@@ -70,7 +66,7 @@ __all__ = [
 ]
 
 
-def _distinct_moments(value) -> tuple[np.ndarray, int]:
+def check_distinct_moments(value) -> tuple[np.ndarray, int]:
     """The checked moments and the index (0, 1, 2) of the middle one, which must be distinct."""
     moments = principal_moments_array("I", value)
     q = middle_axis_index(moments)
@@ -96,10 +92,12 @@ def middle_axis(I) -> int:
     >>> middle_axis([62.98, 49.37, 24.61])
     2
     """
-    return _distinct_moments(I)[1] + 1
+    return check_distinct_moments(I)[1] + 1
 
 
-def _toward(moments: np.ndarray, q: int, toward) -> int:
+def check_toward(moments: np.ndarray, q: int, toward) -> int:
+    """The checked axis (1-based) a spin about the middle axis ``q`` is tipped towards; by
+    default the other axis with the larger moment."""
     if toward is None:
         others = [k for k in (1, 2, 3) if k != q]
         return max(others, key=lambda k: moments[k - 1])
@@ -136,19 +134,11 @@ def perturbed_spin(I, spin, epsilon, toward=None) -> np.ndarray:
     >>> perturbed_spin([1.0, 2.0, 3.0], 2.0, 0.01, toward=1)
     array([0.02, 2.  , 0.  ])
     """
-    moments, q = _distinct_moments(I)
+    moments, q = check_distinct_moments(I)
     q += 1
     omega = nonzero_number("spin", spin)
     eps = fraction("epsilon", epsilon)
-    return _perturbed_spin(q, _toward(moments, q, toward), omega, eps)
-
-
-def _perturbed_spin(q: int, j: int, omega: float, eps: float) -> np.ndarray:
-    """:func:`perturbed_spin` on checked arguments (q the middle axis, j another, 1-based)."""
-    w0 = np.zeros(3)
-    w0[q - 1] = omega
-    w0[j - 1] = eps * omega
-    return w0
+    return kernel.perturbed_spin(q, check_toward(moments, q, toward), omega, eps)
 
 
 def flip_interval(I, omega0) -> float:
@@ -178,15 +168,8 @@ def flip_interval(I, omega0) -> float:
     >>> flip_interval([1.0, 2.0, 3.0], [0.0, 1.0, 0.0])
     inf
     """
-    moments, _ = _distinct_moments(I)
-    return _flip_interval(moments, nonzero_vector3("omega0", omega0))
-
-
-def _flip_interval(moments: np.ndarray, w0: np.ndarray) -> float:
-    """:func:`flip_interval` on checked arguments: inf for steady spin (nothing flips)."""
-    if is_steady_spin(moments, w0):
-        return math.inf
-    return 0.5 * polhode_period(moments, w0)
+    moments, _ = check_distinct_moments(I)
+    return kernel.flip_interval(moments, nonzero_vector3("omega0", omega0))
 
 
 def flip_times(I, omega0, t_max) -> np.ndarray:
@@ -217,36 +200,8 @@ def flip_times(I, omega0, t_max) -> np.ndarray:
     >>> t.round(4)          # the first after half an interval, then one interval apart
     array([12.1166, 36.3499, 60.5832])
     """
-    moments, q = _distinct_moments(I)
-    return _flip_times(moments, q, nonzero_vector3("omega0", omega0), positive_number("t_max", t_max))
-
-
-def _flip_times(moments: np.ndarray, q: int, w0: np.ndarray, t_max: float) -> np.ndarray:
-    """:func:`flip_times` on checked arguments (q the index 0, 1, 2 of the middle axis)."""
-    interval = _flip_interval(moments, w0)
-    if not math.isfinite(interval):
-        return np.empty(0)
-
-    def component(time: float) -> float:
-        return float(torque_free_exact(moments, w0, np.array([time]))[0, q])
-
-    # exactly one zero of omega_q in every interval of length `interval`; the grid
-    # reaches a little beyond one interval so rounding cannot push the zero outside
-    grid = np.linspace(0.0, 1.05 * interval, 211)
-    values = torque_free_exact(moments, w0, grid)[:, q]
-    start = 1 if values[0] == 0.0 else 0  # a zero at t = 0 is not a flip after t = 0
-    first = None
-    for index in range(start + 1, grid.size):
-        if values[index] == 0.0:
-            first = float(grid[index])
-            break
-        if values[index - 1] != 0.0 and np.sign(values[index]) != np.sign(values[index - 1]):
-            first = brentq(component, grid[index - 1], grid[index], xtol=1e-13 * interval, rtol=1e-15)
-            break
-    if first is None:  # pragma: no cover - the grid always brackets the zero
-        raise RuntimeError("no sign change of omega_q found within one flip interval")
-    count = int(math.floor((t_max - first) / interval)) + 1 if first <= t_max else 0
-    return first + interval * np.arange(count)
+    moments, q = check_distinct_moments(I)
+    return kernel.flip_times(moments, q, nonzero_vector3("omega0", omega0), positive_number("t_max", t_max))
 
 
 def flip_interval_estimate(I, spin, epsilon, toward=None) -> float:
@@ -282,20 +237,11 @@ def flip_interval_estimate(I, spin, epsilon, toward=None) -> float:
     >>> round(estimate, 4), round(flip_interval(I, perturbed_spin(I, 1.0, 1e-3)), 4)
     (26.8286, 26.8286)
     """
-    moments, q = _distinct_moments(I)
+    moments, q = check_distinct_moments(I)
     q += 1
     omega = nonzero_number("spin", spin)
     eps = fraction("epsilon", epsilon)
-    return _flip_interval_estimate(moments, q, _toward(moments, q, toward), omega, eps)
-
-
-def _flip_interval_estimate(moments: np.ndarray, q: int, j: int, omega: float, eps: float) -> float:
-    """:func:`flip_interval_estimate` on checked arguments (q the middle axis, j another, 1-based)."""
-    k = 6 - q - j
-    Iq, Ij, Ik = moments[q - 1], moments[j - 1], moments[k - 1]
-    _, rate, _ = axis_stability(moments, q, omega, EQUAL_MOMENTS_RTOL)
-    C = 4.0 * math.sqrt(Iq * (Iq - Ik) / (Ij * (Ij - Ik)))
-    return 2.0 / rate * math.log(C / eps)
+    return kernel.flip_interval_estimate(moments, q, check_toward(moments, q, toward), omega, eps)
 
 
 def sign_changes(t, x) -> np.ndarray:

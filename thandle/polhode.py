@@ -31,6 +31,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ._kernels import polhode as kernel
 from ._validation import count, positive_number, principal_moments_array
 
 __all__ = [
@@ -42,9 +43,6 @@ __all__ = [
     "polhode_family",
     "energy_ellipsoid_surface",
 ]
-
-#: Relative tolerance below which |J|^2 counts as equal to 2 T I_k.
-_RTOL = 1e-12
 
 
 def _setup(I, T):
@@ -77,9 +75,7 @@ def fixed_points(I, T) -> np.ndarray:
            [-1.41421356,  0.        ,  0.        ]])
     """
     moments, energy, _ = _setup(I, T)
-    radius = np.sqrt(2 * energy * moments)
-    axes = np.eye(3) * radius[:, None]
-    return np.stack([axes, 0.0 - axes], axis=1)  # 0.0 - x: no negative zeros
+    return kernel.fixed_points(moments, energy)
 
 
 def momentum_bounds(I, T) -> np.ndarray:
@@ -113,20 +109,12 @@ def momentum_bounds(I, T) -> np.ndarray:
 def _check_J(J, moments, energy, order):
     J = positive_number("J", J)
     low, high = 2 * energy * moments[order[0]], 2 * energy * moments[order[2]]
-    if not (low * (1 - _RTOL) <= J**2 <= high * (1 + _RTOL)):
+    if not (low * (1 - kernel.RTOL) <= J**2 <= high * (1 + kernel.RTOL)):
         raise ValueError(
             f"J must lie between sqrt(2 T I_min) = {np.sqrt(low):.6g} and sqrt(2 T I_max) = "
             f"{np.sqrt(high):.6g} for the sphere to meet the ellipsoid, got {J!r}"
         )
     return J
-
-
-def _regime(J2, moments, energy, order):
-    """+1 above the separatrix (circles I_max), -1 below (circles I_min), 0 on it."""
-    separatrix = 2 * energy * moments[order[1]]
-    if abs(J2 - separatrix) <= _RTOL * 2 * energy * moments[order[2]]:
-        return 0
-    return 1 if J2 > separatrix else -1
 
 
 def encircled_axis(I, T, J) -> int:
@@ -156,14 +144,7 @@ def encircled_axis(I, T, J) -> int:
     0
     """
     moments, energy, order = _setup(I, T)
-    return _encircled_axis(moments, energy, _check_J(J, moments, energy, order))
-
-
-def _encircled_axis(moments: np.ndarray, energy: float, J: float) -> int:
-    """:func:`encircled_axis` on checked arguments (J within :func:`momentum_bounds`)."""
-    order = np.argsort(moments, kind="stable")
-    regime = _regime(J**2, moments, energy, order)
-    return {1: int(order[2]) + 1, -1: int(order[0]) + 1, 0: 0}[regime]
+    return kernel.encircled_axis(moments, energy, _check_J(J, moments, energy, order))
 
 
 def polhode(I, T, J, n: int = 200) -> np.ndarray:
@@ -214,30 +195,9 @@ def polhode(I, T, J, n: int = 200) -> np.ndarray:
     moments, energy, order = _setup(I, T)
     J = _check_J(J, moments, energy, order)
     n = count("n", n, minimum=2)
-    if _regime(J**2, moments, energy, order) == 0:
+    if kernel.regime(J**2, moments, energy, order) == 0:
         raise ValueError(f"J = {J!r} is on the separatrix J^2 = 2 T I_mid; use separatrices()")
-    return _polhode(moments, energy, J, n)
-
-
-def _polhode(moments: np.ndarray, energy: float, J: float, n: int) -> np.ndarray:
-    """:func:`polhode` on checked arguments (J within the bounds, off the separatrix)."""
-    order = np.argsort(moments, kind="stable")
-    p = order[2] if _regime(J**2, moments, energy, order) > 0 else order[0]
-    q, r = (k for k in range(3) if k != p)
-    inverse = 1.0 / moments
-    rhs = 2 * energy - J**2 * inverse[p]
-    # rhs and both coefficients have the sign of (1/I_q - 1/I_p); clip round-off at the range ends.
-    A = np.sqrt(max(rhs / (inverse[q] - inverse[p]), 0.0))
-    B = np.sqrt(max(rhs / (inverse[r] - inverse[p]), 0.0))
-    phi = np.linspace(0.0, 2 * np.pi, n)
-    Jq, Jr = A * np.cos(phi), B * np.sin(phi)
-    Jp = np.sqrt(np.clip(J**2 - Jq**2 - Jr**2, 0.0, None))
-    curves = np.empty((2, n, 3))
-    for branch, sign in enumerate((1.0, -1.0)):
-        curves[branch, :, p] = sign * Jp
-        curves[branch, :, q] = Jq
-        curves[branch, :, r] = Jr
-    return curves
+    return kernel.polhode(moments, energy, J, n)
 
 
 def separatrices(I, T, n: int = 200) -> np.ndarray:
@@ -275,22 +235,11 @@ def separatrices(I, T, n: int = 200) -> np.ndarray:
     moments, energy, order = _setup(I, T)
     n = count("n", n, minimum=2)
     a, m, c = order
-    if moments[c] - moments[a] <= _RTOL * moments[c]:
+    if moments[c] - moments[a] <= kernel.RTOL * moments[c]:
         raise ValueError(
             f"I has three equal moments, so every axis is principal and there is no separatrix, got {I!r}"
         )
-    inverse = 1.0 / moments
-    alpha = np.sqrt(max(inverse[m] - inverse[c], 0.0))
-    beta = np.sqrt(max(inverse[a] - inverse[m], 0.0))
-    radius = np.sqrt(2 * energy * moments[m])
-    theta = np.linspace(0.0, 2 * np.pi, n)
-    curves = np.zeros((2, n, 3))
-    for index, sign in enumerate((1.0, -1.0)):
-        u = np.zeros(3)
-        u[a], u[c] = alpha, sign * beta
-        u /= np.linalg.norm(u)
-        curves[index] = radius * (np.cos(theta)[:, None] * np.eye(3)[m] + np.sin(theta)[:, None] * u)
-    return curves
+    return kernel.separatrices(moments, energy, n)
 
 
 def polhode_family(I, T, per_regime: int = 4, n: int = 200):
@@ -328,15 +277,10 @@ def polhode_family(I, T, per_regime: int = 4, n: int = 200):
     >>> curves.shape
     (2, 2, 10, 3)
     """
-    moments, energy, order = _setup(I, T)
+    moments, energy, _ = _setup(I, T)
     per_regime = count("per_regime", per_regime, minimum=1)
     n = count("n", n, minimum=2)
-    low, mid, high = 2 * energy * moments[order]
-    fractions = np.arange(1, per_regime + 1) / (per_regime + 1)
-    squares = [lo + (hi - lo) * fractions for lo, hi in ((low, mid), (mid, high)) if hi - lo > _RTOL * high]
-    J = np.sqrt(np.concatenate(squares)) if squares else np.empty(0)
-    curves = np.array([_polhode(moments, energy, value, n) for value in J]).reshape(len(J), 2, n, 3)
-    return J, curves
+    return kernel.polhode_family(moments, energy, per_regime, n)
 
 
 def energy_ellipsoid_surface(I, T, n: int = 40):
@@ -364,17 +308,4 @@ def energy_ellipsoid_surface(I, T, n: int = 40):
     """
     moments, energy, _ = _setup(I, T)
     n = count("n", n, minimum=2)
-    return _ellipsoid_mesh(np.sqrt(2 * energy * moments), n, n)
-
-
-def _ellipsoid_mesh(semi, n_polar: int, n_azimuth: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Mesh points X, Y, Z of the ellipsoid with semi-axes ``semi`` along x1, x2, x3 (a sphere
-    when they are equal), shape (n_polar, n_azimuth): the polar angle from +x3 varies down
-    the rows, the azimuth from +x1 along them."""
-    polar, azimuth = np.meshgrid(
-        np.linspace(0, np.pi, n_polar), np.linspace(0, 2 * np.pi, n_azimuth), indexing="ij"
-    )
-    X = semi[0] * np.sin(polar) * np.cos(azimuth)
-    Y = semi[1] * np.sin(polar) * np.sin(azimuth)
-    Z = semi[2] * np.cos(polar)
-    return X, Y, Z
+    return kernel.ellipsoid_mesh(np.sqrt(2 * energy * moments), n, n)

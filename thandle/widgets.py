@@ -39,10 +39,10 @@ from ._validation import flag, real_number
 from .explorer_model import SLIDERS, explorer_views, summary_lines
 from .lab import fit_free_rotation, free_flights, read_phyphox
 from .plotting.explorer import (
-    _is_explorer_artist,
     draw_omega_view,
     draw_polhode_view,
     draw_region_marker,
+    is_explorer_artist,
     omega_figure,
     polhode_figure,
     region_figure,
@@ -79,7 +79,7 @@ class _Canvas:
 
     def save_background(self, ax) -> None:
         """Keep the pixels of everything but the artists the explorer draws on ``ax``."""
-        moving = [artist for artist in ax.get_children() if _is_explorer_artist(artist)]
+        moving = [artist for artist in ax.get_children() if is_explorer_artist(artist)]
         for artist in moving:
             artist.set_visible(False)
         self.canvas.draw()
@@ -91,7 +91,7 @@ class _Canvas:
         """Restore the saved background and draw only the explorer's artists on ``ax``."""
         self.canvas.restore_region(self.background)
         for artist in ax.get_children():
-            if _is_explorer_artist(artist):
+            if is_explorer_artist(artist):
                 ax.draw_artist(artist)
         return self.image()
 

@@ -35,7 +35,7 @@ import numpy as np
 from matplotlib.ticker import MaxNLocator
 
 from .._validation import count, positive_number, real_array
-from ..explorer_model import ExplorerViews, _explorer_views, explorer_views
+from ..explorer_model import ExplorerViews, explorer_views
 from .regions import intermediate_axis_figure
 from .style import AXIS_COLORS, PALETTE, new_figure
 
@@ -655,11 +655,11 @@ def sweep_animation(b_values, a=3.0, axis=2, epsilon=0.01, figsize=(8.0, 3.6), d
     ax3d = fig.add_axes((0.56, 0.0, 0.44, 0.86), projection="3d")
     ax3d.view_init(elev=22.0, azim=35.0)
 
-    R, motion = first.body.R, first.motion  # checked: the radius, axis, tip and spin of every frame
+    R, motion = first.body.R, first.motion  # the radius, axis, tip and spin of every frame
 
     def draw(index):
         b = float(b_values[index])
-        views = first if index == 0 else _explorer_views(a, b, R, motion.axis, motion.epsilon, motion.spin)
+        views = first if index == 0 else explorer_views(a, b, R, motion.axis, motion.epsilon, motion.spin)
         _draw_region_marker(overlay, views)
         _draw_polhode_view(ax3d, views)
         return []

@@ -113,18 +113,12 @@ def plot_flip_scaling(I, epsilon, spins, spin=1.0, spin_epsilons=(1e-2, 1e-4, 1e
     >>> fig.axes[0].get_xlabel(), fig.axes[1].get_xscale()
     ('$\\ln(1/\\varepsilon)$', 'log')
     """
+    from .._kernels.flip import flip_interval, flip_interval_estimate, flip_times, perturbed_spin
     from .._kernels.stability import axis_stability
     from .._moments import EQUAL_MOMENTS_RTOL
-    from ..flip import (
-        _distinct_moments,
-        _flip_interval,
-        _flip_interval_estimate,
-        _flip_times,
-        _perturbed_spin,
-        _toward,
-    )
+    from ..flip import check_distinct_moments, check_toward
 
-    moments, middle = _distinct_moments(I)
+    moments, middle = check_distinct_moments(I)
     eps = real_array("epsilon", epsilon, shape=(None,))
     rates = real_array("spins", spins, shape=(None,))
     spin = real_number("spin", spin)
@@ -139,12 +133,12 @@ def plot_flip_scaling(I, epsilon, spins, spin=1.0, spin_epsilons=(1e-2, 1e-4, 1e
 
     # checked once above; the kernels of thandle.flip do the work (q, j: 1-based axes)
     q = middle + 1
-    j = _toward(moments, q, None)
-    starts = [_perturbed_spin(q, j, spin, e) for e in eps]
-    intervals = np.array([_flip_interval(moments, w0) for w0 in starts])
-    firsts = np.array([_flip_times(moments, middle, w0, 2 * T)[0] for w0, T in zip(starts, intervals)])
+    j = check_toward(moments, q, None)
+    starts = [perturbed_spin(q, j, spin, e) for e in eps]
+    intervals = np.array([flip_interval(moments, w0) for w0 in starts])
+    firsts = np.array([flip_times(moments, middle, w0, 2 * T)[0] for w0, T in zip(starts, intervals)])
     fine = np.geomspace(eps.min(), eps.max(), 50)
-    estimate = np.array([_flip_interval_estimate(moments, q, j, spin, e) for e in fine])
+    estimate = np.array([flip_interval_estimate(moments, q, j, spin, e) for e in fine])
     _, rate, _ = axis_stability(moments, q, spin, EQUAL_MOMENTS_RTOL)
 
     fig, (left, right) = new_figure(1, 2, figsize=(7.2, 3.4))
@@ -169,7 +163,7 @@ def plot_flip_scaling(I, epsilon, spins, spin=1.0, spin_epsilons=(1e-2, 1e-4, 1e
 
     styles = ("-", "--", ":", "-.")
     for index, e in enumerate(curves):
-        T = np.array([_flip_interval(moments, _perturbed_spin(q, j, w, e)) for w in rates])
+        T = np.array([flip_interval(moments, perturbed_spin(q, j, w, e)) for w in rates])
         right.loglog(
             rates,
             T,

@@ -14,10 +14,12 @@ from __future__ import annotations
 import numpy as np
 from matplotlib.figure import Figure
 
+from .._kernels.polhode import ellipsoid_mesh, encircled_axis, polhode
 from .._validation import count, positive_number, principal_moments_array, real_array
-from ..polhode import _ellipsoid_mesh, _encircled_axis, _polhode, separatrices
+from ..polhode import separatrices
 from ..stability import classify_axes
-from .style import AXIS_COLORS, PALETTE, _draw_separatrices, _mark_axis_points, new_figure
+from ._marks import draw_separatrices, mark_axis_points
+from .style import AXIS_COLORS, PALETTE, new_figure
 
 __all__ = ["plot_pendulum_phase_portrait", "plot_momentum_sphere_portrait", "plot_relaxation"]
 
@@ -93,7 +95,7 @@ def plot_pendulum_phase_portrait(omega0: float = 1.0, levels: int = 9, n: int = 
 
 def _sphere(ax, radius: float) -> None:
     ax.plot_surface(
-        *_ellipsoid_mesh((radius, radius, radius), 25, 37),
+        *ellipsoid_mesh((radius, radius, radius), 25, 37),
         color=PALETTE["sky"],
         alpha=0.12,
         linewidth=0,
@@ -151,15 +153,15 @@ def plot_momentum_sphere_portrait(
     fractions = np.linspace(0.0, 1.0, per_regime + 2)[1:-1]
     energies = list(T_low + (T_mid - T_low) * fractions) + list(T_mid + (T_high - T_mid) * fractions)
     for T in energies:
-        colour = AXIS_COLORS[_encircled_axis(moments, T, J)]  # checked: T between the bounds of J
-        for branch in _polhode(moments, T, J, n):
+        colour = AXIS_COLORS[encircled_axis(moments, T, J)]  # checked: T between the bounds of J
+        for branch in polhode(moments, T, J, n):
             ax.plot(*branch.T, color=colour, linewidth=1.3)
-    _draw_separatrices(ax, separatrices(moments, T_mid, n), "separatrix: heteroclinic orbits", linewidth=1.8)
+    draw_separatrices(ax, separatrices(moments, T_mid, n), "separatrix: heteroclinic orbits", linewidth=1.8)
     for status in classify_axes(moments):
         k = status.axis
         marker = "X" if status.kind == "unstable" else "o"
         points = J * np.array([np.eye(3)[k - 1], -np.eye(3)[k - 1]])
-        _mark_axis_points(ax, points, k, marker, f"axis {k}: {'saddle' if marker == 'X' else 'centre'}")
+        mark_axis_points(ax, points, k, marker, f"axis {k}: {'saddle' if marker == 'X' else 'centre'}")
     ax.set_xlabel(r"$J_1$ (kg m$^2$/s)")
     ax.set_ylabel(r"$J_2$ (kg m$^2$/s)")
     ax.set_zlabel(r"$J_3$ (kg m$^2$/s)")

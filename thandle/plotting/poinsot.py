@@ -16,6 +16,7 @@ import math
 import numpy as np
 
 from .._kernels.poinsot import herpolhode, rotations, space_frame
+from .._kernels.polhode import ellipsoid_mesh, polhode
 from .._validation import (
     count,
     positive_number,
@@ -24,10 +25,11 @@ from .._validation import (
     text,
 )
 from ..poinsot import check_free_motion
-from ..polhode import _ellipsoid_mesh, _polhode, separatrices
+from ..polhode import separatrices
 from ..stability import classify_axes
+from ._marks import draw_separatrices, mark_axis_points
 from .animation import animation_html
-from .style import AXIS_COLORS, PALETTE, _draw_separatrices, _mark_axis_points, new_figure
+from .style import AXIS_COLORS, PALETTE, new_figure
 
 __all__ = [
     "plot_energy_on_sphere",
@@ -82,7 +84,7 @@ def plot_energy_on_sphere(I, J=1.0, levels=7, n=200, elev=22.0, azim=35.0):
     order = np.argsort(moments)
     T_low, T_mid, T_high = (J**2 / (2 * moments[k]) for k in order[::-1])
     fig, ax = new_figure(figsize=(6.4, 5.6), projection="3d")
-    X, Y, Z = _ellipsoid_mesh((J, J, J), 37, 73)
+    X, Y, Z = ellipsoid_mesh((J, J, J), 37, 73)
     energy = 0.5 * (X**2 / moments[0] + Y**2 / moments[1] + Z**2 / moments[2])
     norm = Normalize(T_low, T_high)
     ax.plot_surface(
@@ -99,16 +101,16 @@ def plot_energy_on_sphere(I, J=1.0, levels=7, n=200, elev=22.0, azim=35.0):
     fractions = (np.arange(1, levels + 1) - 0.5) / levels
     for T in np.concatenate([T_low + fractions * (T_mid - T_low), T_mid + fractions * (T_high - T_mid)]):
         J_T = J  # the level curve T on the sphere |J| = J is the polhode (T, J)
-        curves = _polhode(moments, T, J_T, n)  # checked: T strictly inside the range of J
+        curves = polhode(moments, T, J_T, n)  # checked: T strictly inside the range of J
         encircled = order[2] if J**2 > 2 * T * moments[order[1]] else order[0]
         for branch in curves:
             ax.plot(*branch.T, color=AXIS_COLORS[int(encircled) + 1], linewidth=1.3)
-    _draw_separatrices(ax, separatrices(moments, T_mid, n), r"separatrix $T = J^2/2I_\mathrm{mid}$")
+    draw_separatrices(ax, separatrices(moments, T_mid, n), r"separatrix $T = J^2/2I_\mathrm{mid}$")
     for status in classify_axes(moments):
         k = status.axis
         marker = {"stable": "o", "unstable": "X", "degenerate": "s"}[status.kind]
         point = J * np.eye(3)[k - 1]
-        _mark_axis_points(ax, np.stack([point, -point]), k, marker, f"axis {k}: {status.kind}")
+        mark_axis_points(ax, np.stack([point, -point]), k, marker, f"axis {k}: {status.kind}")
     for setter in (ax.set_xlim, ax.set_ylim, ax.set_zlim):
         setter(-1.05 * J, 1.05 * J)
     ax.set_box_aspect((1, 1, 1))

@@ -16,10 +16,9 @@ from collections.abc import Mapping
 
 import numpy as np
 
+from .._kernels.polhode import ellipsoid_mesh, encircled_axis
 from .._validation import positive_number, principal_moments_array, real_array
 from ..polhode import (
-    _ellipsoid_mesh,
-    _encircled_axis,
     energy_ellipsoid_surface,
     fixed_points,
     polhode,
@@ -27,7 +26,8 @@ from ..polhode import (
     separatrices,
 )
 from ..stability import classify_axes
-from .style import AXIS_COLORS, PALETTE, _draw_separatrices, _mark_axis_points, new_figure
+from ._marks import draw_separatrices, mark_axis_points
+from .style import AXIS_COLORS, PALETTE, new_figure
 
 __all__ = [
     "plot_polhodes",
@@ -58,7 +58,7 @@ def _draw_fixed_points(ax, I, T) -> None:
     for status in classify_axes(I):
         k = status.axis
         marker = {"stable": "o", "unstable": "X", "degenerate": "s"}[status.kind]
-        _mark_axis_points(ax, points[k - 1], k, marker, f"axis {k}: {status.kind}")
+        mark_axis_points(ax, points[k - 1], k, marker, f"axis {k}: {status.kind}")
 
 
 def plot_polhodes(I, T, per_regime: int = 4, n: int = 200, elev: float = 22.0, azim: float = 35.0):
@@ -90,10 +90,10 @@ def plot_polhodes(I, T, per_regime: int = 4, n: int = 200, elev: float = 22.0, a
     X, Y, Z = energy_ellipsoid_surface(moments, energy, 40)
     ax.plot_surface(X, Y, Z, color=PALETTE["sky"], alpha=0.12, linewidth=0, shade=False)
     for value, pair in zip(J_values, curves):
-        colour = AXIS_COLORS[_encircled_axis(moments, energy, value)]  # J of the family: in range
+        colour = AXIS_COLORS[encircled_axis(moments, energy, value)]  # J of the family: in range
         for branch in pair:
             ax.plot(*branch.T, color=colour, linewidth=1.4)
-    _draw_separatrices(ax, seps, "separatrix $J^2 = 2TI_\\mathrm{mid}$")
+    draw_separatrices(ax, seps, "separatrix $J^2 = 2TI_\\mathrm{mid}$")
     _draw_fixed_points(ax, moments, energy)
     _equal_limits(ax, float(max(np.abs(X).max(), np.abs(Y).max(), np.abs(Z).max())) * 1.05)
     _label_J(ax)
@@ -130,7 +130,7 @@ def plot_sphere_meets_ellipsoid(I, T, J, n: int = 200, elev: float = 22.0, azim:
     X, Y, Z = energy_ellipsoid_surface(I, T, 40)
     ax.plot_surface(X, Y, Z, color=PALETTE["sky"], alpha=0.18, linewidth=0, shade=False)
     ax.plot_wireframe(
-        *_ellipsoid_mesh((J, J, J), 30, 30),
+        *ellipsoid_mesh((J, J, J), 30, 30),
         color=PALETTE["orange"],
         linewidth=0.4,
         alpha=0.6,

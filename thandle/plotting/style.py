@@ -58,32 +58,6 @@ def new_figure(nrows: int = 1, ncols: int = 1, figsize: tuple[float, float] = (6
     return fig, axes
 
 
-def _mark_axis_points(ax, points, axis: int, marker: str, label: str) -> None:
-    """Scatter the points ``points`` (ndarray, shape (n, 3)) of principal axis ``axis`` on 3-D Axes."""
-    ax.scatter(
-        *points.T,
-        s=60,
-        marker=marker,
-        color=AXIS_COLORS[axis],
-        edgecolor=PALETTE["black"],
-        depthshade=False,
-        label=label,
-        zorder=5,
-    )
-
-
-def _draw_separatrices(ax, circles, label: str, linewidth: float = 1.6) -> None:
-    """Draw the separatrix curves ``circles`` (each shape (n, 3)) dashed black; only the first is labelled."""
-    for index, circle in enumerate(circles):
-        ax.plot(
-            *circle.T,
-            color=PALETTE["black"],
-            linewidth=linewidth,
-            linestyle="--",
-            label=label if index == 0 else None,
-        )
-
-
 def _display_figures_in_notebooks() -> None:
     """Let a notebook show a returned Figure as an image.
 
