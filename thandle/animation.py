@@ -23,9 +23,9 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.spatial.transform import Rotation
 
-from ._kernels.euler import orientation
+from ._kernels import animation as kernel
 from ._validation import count, increasing_times, nonzero_vector3, real_array
-from .bodies import THandle, check_handle
+from .bodies import THandle, check_handle  # noqa: F401 (THandle: the examples use it)
 
 # SpaceMotion, the record space_motion returns, is importable but not an entry point
 __all__ = ["handle_faces", "space_motion"]
@@ -63,31 +63,7 @@ def handle_faces(handle, n=24):
     True
     """
     handle = check_handle("handle", handle)
-    return _handle_faces(handle, count("n", n, 3))
-
-
-def _handle_faces(handle: THandle, n: int):
-    com = handle.center_of_mass
-    angle = np.linspace(0.0, 2.0 * np.pi, n, endpoint=False)
-    faces, labels = [], []
-    for name, cylinder in zip(("stem", "crossbar"), handle.cylinders):
-        axis = cylinder.direction
-        across = np.cross(axis, [1.0, 0.0, 0.0] if abs(axis[0]) < 0.9 else [0.0, 1.0, 0.0])
-        across /= np.linalg.norm(across)
-        other = np.cross(axis, across)
-        ring = cylinder.radius * (np.cos(angle)[:, None] * across + np.sin(angle)[:, None] * other)
-        half = 0.5 * cylinder.height * axis
-        center = np.asarray(cylinder.center) - com
-        bottom, top = center - half + ring, center + half + ring
-        for i in range(n):
-            k = (i + 1) % n
-            faces.append(np.array([bottom[i], bottom[k], top[k], top[i]]))
-            labels.append(name)
-        faces.append(bottom.copy())
-        labels.append(name)
-        faces.append(top.copy())
-        labels.append("crossbar +x2" if name == "crossbar" else name)
-    return faces, np.array(labels)
+    return kernel.handle_faces(handle, count("n", n, 3))
 
 
 @dataclass(frozen=True)
@@ -164,17 +140,4 @@ def space_motion(handle, omega0, t) -> SpaceMotion:
     handle = check_handle("handle", handle)
     w0 = nonzero_vector3("omega0", omega0)
     times = increasing_times("t", t, start_at_zero=True)
-    return _space_motion(handle, w0, times)
-
-
-def _space_motion(handle: THandle, w0: np.ndarray, times: np.ndarray) -> SpaceMotion:
-    moments = handle.principal_moments()
-    body_to_space, omega = orientation(moments, w0, times, 1e-12, 1e-14)
-    J0 = moments * w0
-    up = J0 / np.linalg.norm(J0)
-    # secondary: the part of body x1 perpendicular to J goes to +x (x2 if x1 is along J)
-    helper = np.eye(3)[0] if abs(up[0]) < 0.99 else np.eye(3)[1]
-    Q, _ = Rotation.align_vectors([[0.0, 0.0, 1.0], [1.0, 0.0, 0.0]], [up, helper], weights=[np.inf, 1.0])
-    rotation = Q * body_to_space
-    J = rotation.apply(moments * omega)
-    return SpaceMotion(times, rotation, omega, J)
+    return SpaceMotion(times, *kernel.space_motion(handle, w0, times))

@@ -35,17 +35,13 @@ from dataclasses import dataclass
 import numpy as np
 import sympy as sp
 
+from ._kernels.lagrange import check_numeric, evaluate_on_trajectory, integrate, plain_symbols, to_plain
 from ._validation import nonnegative_number, positive_number, real_array
 from .lagrange import (
-    _check_numeric,
-    _check_solution,
-    _evaluate_on_trajectory,
-    _integrate,
-    _plain_symbols,
-    _to_plain,
     check_coordinates,
     check_expression,
     check_parameters,
+    check_solution,
     check_time,
     check_time_grid,
     check_tolerance,
@@ -170,13 +166,13 @@ def newton_with_multiplier(
     rtol = check_tolerance("rtol", rtol)
     atol = check_tolerance("atol", atol)
 
-    q, v, a = _plain_symbols(coords)
+    q, v, a = plain_symbols(coords)
     lam = sp.Dummy("lambda")
-    force = [-_to_plain(potential.diff(c), coords, time, q, v, a) for c in coords]
-    grad_f = [_to_plain(constraint.diff(c), coords, time, q, v, a) for c in coords]
-    f_dot = _to_plain(constraint.diff(time), coords, time, q, v, a)
-    f_ddot = _to_plain(constraint.diff(time, 2), coords, time, q, v, a)
-    f_plain = _to_plain(constraint, coords, time, q, v, a)
+    force = [-to_plain(potential.diff(c), coords, time, q, v, a) for c in coords]
+    grad_f = [to_plain(constraint.diff(c), coords, time, q, v, a) for c in coords]
+    f_dot = to_plain(constraint.diff(time), coords, time, q, v, a)
+    f_ddot = to_plain(constraint.diff(time, 2), coords, time, q, v, a)
+    f_plain = to_plain(constraint, coords, time, q, v, a)
     accel = [(F + lam * g) / mass for F, g in zip(force, grad_f)]
     condition = f_ddot.subs(dict(zip(a, accel))) + 2 * stabilization * f_dot + stabilization**2 * f_plain
     lam_expr = sp.solve(condition, lam)
@@ -186,10 +182,10 @@ def newton_with_multiplier(
         )
     lam_expr = lam_expr[0]
     allowed = set(q) | set(v) | {time}
-    lam_expr = _check_numeric("constraint", lam_expr, allowed, parameters)
-    force_num = [_check_numeric("potential", F, allowed, parameters) for F in force]
-    grad_num = [_check_numeric("constraint", g, allowed, parameters) for g in grad_f]
-    f_num = _check_numeric("constraint", f_plain, allowed, parameters)
+    lam_expr = check_numeric("constraint", lam_expr, allowed, parameters)
+    force_num = [check_numeric("potential", F, allowed, parameters) for F in force]
+    grad_num = [check_numeric("constraint", g, allowed, parameters) for g in grad_f]
+    f_num = check_numeric("constraint", f_plain, allowed, parameters)
     lam_fn = sp.lambdify([time, q, v], lam_expr, modules="numpy")
     force_fn = sp.lambdify([time, q, v], force_num, modules="numpy")
     grad_fn = sp.lambdify([time, q, v], grad_num, modules="numpy")
@@ -208,7 +204,7 @@ def newton_with_multiplier(
         lam_value, F, g = pieces(t, y)
         return np.concatenate([y[d:], (F + lam_value * g) / mass])
 
-    result = _integrate(rhs, np.concatenate([x0, v0]), t_eval, rtol, atol)
+    result = integrate(rhs, np.concatenate([x0, v0]), t_eval, rtol, atol)
     y = result.y.T
     lams, forces, values = [], [], []
     for ti, yi in zip(result.t, y):
@@ -268,7 +264,7 @@ def embed_trajectory(
     time = check_time("time", time)
     coords = check_coordinates("coordinates", coordinates, time)
     embedding = _check_embedding(embedding)
-    solution = _check_solution(solution, coords)
+    solution = check_solution(solution, coords)
     parameters = check_parameters("parameters", parameters)
     return _embed_trajectory(embedding, coords, time, solution, parameters)
 
@@ -279,7 +275,7 @@ def _embed_trajectory(embedding, coords, time, solution, parameters) -> tuple[np
         columns.append(
             np.stack(
                 [
-                    _evaluate_on_trajectory(
+                    evaluate_on_trajectory(
                         e.diff(time, order) if order else e, coords, time, solution, parameters
                     )
                     for e in embedding
@@ -338,12 +334,12 @@ def constraint_force_from_lagrange(
         raise ValueError(
             f"embedding must have one component per position ({len(cart)}), got {len(embedding)}"
         )
-    solution = _check_solution(solution, coords)
+    solution = check_solution(solution, coords)
     parameters = check_parameters("parameters", parameters)
     _, _, acc = _embed_trajectory(embedding, coords, time, solution, parameters)
     substitution = dict(zip(cart, embedding))
     force = [-(potential.diff(c)).subs(substitution) for c in cart]
     F = np.stack(
-        [_evaluate_on_trajectory(sp.sympify(f), coords, time, solution, parameters) for f in force], axis=-1
+        [evaluate_on_trajectory(sp.sympify(f), coords, time, solution, parameters) for f in force], axis=-1
     )
     return mass * acc - F

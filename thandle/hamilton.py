@@ -45,7 +45,7 @@ from collections.abc import Sequence
 import sympy as sp
 from sympy.core.function import AppliedUndef
 
-from .lagrange import _check_core, check_coordinates, check_expression, check_time
+from .lagrange import check_coordinates, check_expression, check_lagrangian_arguments, check_time
 
 __all__ = [
     "momentum_symbols",
@@ -198,7 +198,7 @@ def conjugate_momenta(lagrangian, coordinates, time) -> list[sp.Expr]:
     >>> conjugate_momenta(m * x.diff(t)**2 / 2, [x], t)
     [m*Derivative(x(t), t)]
     """
-    lagrangian, coords, time = _check_core(lagrangian, coordinates, time)
+    lagrangian, coords, time = check_lagrangian_arguments(lagrangian, coordinates, time)
     return [sp.expand(lagrangian.diff(q.diff(time))) for q in coords]
 
 
@@ -229,7 +229,7 @@ def velocities(lagrangian, coordinates, time, momenta=None) -> list[sp.Expr]:
     >>> velocities(m * l**2 * th.diff(t)**2 / 2, [th], t)
     [p_theta/(l**2*m)]
     """
-    lagrangian, coords, time = _check_core(lagrangian, coordinates, time)
+    lagrangian, coords, time = check_lagrangian_arguments(lagrangian, coordinates, time)
     momenta = _check_momenta("momenta", momenta, coords)
     return _velocities(lagrangian, coords, time, momenta)
 
@@ -271,7 +271,7 @@ def hamiltonian(lagrangian, coordinates, time, momenta=None) -> sp.Expr:
     ...
     ValueError: lagrangian has a singular kinetic matrix d2L/dq'dq' (determinant 0): ... no Legendre transform
     """
-    lagrangian, coords, time = _check_core(lagrangian, coordinates, time)
+    lagrangian, coords, time = check_lagrangian_arguments(lagrangian, coordinates, time)
     momenta = _check_momenta("momenta", momenta, coords)
     return _hamiltonian(lagrangian, coords, time, momenta)
 
@@ -299,7 +299,7 @@ def hamilton_equations(lagrangian, coordinates, time, momenta=None) -> tuple[lis
     >>> hamilton_equations(l**2 * th.diff(t)**2 / 2 + g * l * sp.cos(th), [th], t)
     ([p_theta/l**2], [-g*l*sin(theta(t))])
     """
-    lagrangian, coords, time = _check_core(lagrangian, coordinates, time)
+    lagrangian, coords, time = check_lagrangian_arguments(lagrangian, coordinates, time)
     momenta = _check_momenta("momenta", momenta, coords)
     h = _hamiltonian(lagrangian, coords, time, momenta)
     qdot = [sp.simplify(h.diff(p)) for p in momenta]
@@ -332,7 +332,7 @@ def to_phase_space(expression, lagrangian, coordinates, time, momenta=None) -> s
     >>> to_phase_space(m * (x * y.diff(t) - y * x.diff(t)), L, [x, y], t)
     -p_x*y(t) + p_y*x(t)
     """
-    lagrangian, coords, time = _check_core(lagrangian, coordinates, time)
+    lagrangian, coords, time = check_lagrangian_arguments(lagrangian, coordinates, time)
     expression = check_expression("expression", expression)
     momenta = _check_momenta("momenta", momenta, coords)
     rates = _velocities(lagrangian, coords, time, momenta)

@@ -30,15 +30,13 @@ from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from functools import cached_property, lru_cache
 from typing import Any
 
 import numpy as np
 import sympy as sp
-from scipy.integrate import solve_ivp
-from sympy.calculus.euler import euler_equations
 from sympy.core.function import AppliedUndef
 
+from ._kernels import lagrange as kernel
 from ._validation import increasing_times, positive_number, real_array, real_number
 
 __all__ = [
@@ -124,105 +122,14 @@ def check_tolerance(name: str, value: Any) -> float:
 # --------------------------------------------------------------------------- symbolic core
 
 
-def _plain_symbols(coords: Sequence[sp.Expr]) -> tuple[list[sp.Symbol], list[sp.Symbol], list[sp.Symbol]]:
-    """Dummy symbols standing for q, q' and q'' (for lambdify)."""
-    n = len(coords)
-    q = [sp.Dummy(f"q{i}") for i in range(n)]
-    v = [sp.Dummy(f"v{i}") for i in range(n)]
-    a = [sp.Dummy(f"a{i}") for i in range(n)]
-    return q, v, a
-
-
-def _to_plain(expr: sp.Expr, coords, time, q, v, a) -> sp.Expr:
-    """Replace q''(t), q'(t), q(t) by plain symbols, highest derivative first."""
-    subs2 = {c.diff(time, 2): s for c, s in zip(coords, a)}
-    subs1 = {c.diff(time): s for c, s in zip(coords, v)}
-    subs0 = {c: s for c, s in zip(coords, q)}
-    return sp.sympify(expr).subs(subs2).subs(subs1).subs(subs0)
-
-
-def _check_numeric(name: str, expr: sp.Expr, allowed: set, parameters: dict) -> sp.Expr:
-    expr = sp.sympify(expr).subs(parameters)
-    missing = expr.free_symbols - allowed
-    if missing:
-        names = ", ".join(sorted(str(s) for s in missing))
-        raise ValueError(f"parameters must give a value to every symbol of {name}; missing: {names}")
-    return expr
-
-
-def _check_core(lagrangian, coordinates, time) -> tuple[sp.Expr, tuple[sp.Expr, ...], sp.Symbol]:
+def check_lagrangian_arguments(
+    lagrangian, coordinates, time
+) -> tuple[sp.Expr, tuple[sp.Expr, ...], sp.Symbol]:
     """The three arguments every function of a Lagrangian takes, checked."""
     time = check_time("time", time)
     lagrangian = check_expression("lagrangian", lagrangian)
     coords = tuple(check_coordinates("coordinates", coordinates, time))
     return lagrangian, coords, time
-
-
-@dataclass(frozen=True)
-class _PreparedLagrangian:
-    """A checked Lagrangian with what is derived from it, each piece computed once.
-
-    ``q``, ``v``, ``a`` are plain symbols standing for q(t), q'(t), q''(t) (for
-    lambdify). The equations and accelerations are derived on first use, so a
-    Lagrangian whose accelerations are undetermined still serves
-    :class:`NumericLagrangian`.
-    """
-
-    lagrangian: sp.Expr
-    coordinates: tuple[sp.Expr, ...]
-    time: sp.Symbol
-
-    @cached_property
-    def symbols(self) -> tuple[list[sp.Symbol], list[sp.Symbol], list[sp.Symbol]]:
-        return _plain_symbols(self.coordinates)
-
-    def plain(self, expr: sp.Expr) -> sp.Expr:
-        """``expr`` with q(t) and its derivatives replaced by the plain symbols."""
-        return _to_plain(expr, self.coordinates, self.time, *self.symbols)
-
-    @cached_property
-    def equations(self) -> tuple[sp.Expr, ...]:
-        equations = euler_equations(self.lagrangian, list(self.coordinates), self.time)
-        return tuple(sp.expand(-eq.lhs) for eq in equations)
-
-    @cached_property
-    def plain_accelerations(self) -> tuple[sp.Expr, ...]:
-        q, v, a = self.symbols
-        matrix, rhs = sp.linear_eq_to_matrix([self.plain(eq) for eq in self.equations], a)
-        if matrix.det() == 0 or sp.simplify(matrix.det()) == 0:
-            raise ValueError(
-                "lagrangian has a singular kinetic matrix d2L/dq'dq'; the accelerations are not determined"
-            )
-        return tuple(sp.simplify(expr) for expr in matrix.LUsolve(rhs))
-
-    @cached_property
-    def accelerations(self) -> tuple[sp.Expr, ...]:
-        q, v, _ = self.symbols
-        back = {
-            **{s: c.diff(self.time) for c, s in zip(self.coordinates, v)},
-            **{s: c for c, s in zip(self.coordinates, q)},
-        }
-        return tuple(sp.simplify(expr.subs(back)) for expr in self.plain_accelerations)
-
-    def rhs(self, parameters: dict):
-        """y' = f(t, y) with y = (q, q'), the parameters substituted (checked)."""
-        q, v, _ = self.symbols
-        allowed = set(q) | set(v) | {self.time}
-        plain = [_check_numeric("lagrangian", e, allowed, parameters) for e in self.plain_accelerations]
-        accel = sp.lambdify([self.time, q, v], plain, modules="numpy")
-        n = len(self.coordinates)
-
-        def rhs(t, y):
-            y = np.asarray(y, dtype=float)
-            return np.concatenate([y[n:], np.asarray(accel(t, y[:n], y[n:]), dtype=float)])
-
-        return rhs
-
-
-@lru_cache(maxsize=128)
-def _prepare(lagrangian: sp.Expr, coordinates: tuple, time: sp.Symbol) -> _PreparedLagrangian:
-    """The prepared record of checked arguments (cached: chapters and tests ask again)."""
-    return _PreparedLagrangian(lagrangian, coordinates, time)
 
 
 def euler_lagrange_equations(lagrangian, coordinates, time) -> list[sp.Expr]:
@@ -253,7 +160,7 @@ def euler_lagrange_equations(lagrangian, coordinates, time) -> list[sp.Expr]:
     >>> euler_lagrange_equations(z.diff(t)**2 / 2 - g * z, [z], t)
     [g + Derivative(z(t), (t, 2))]
     """
-    return list(_prepare(*_check_core(lagrangian, coordinates, time)).equations)
+    return list(kernel.prepare(*check_lagrangian_arguments(lagrangian, coordinates, time)).equations)
 
 
 def solve_accelerations(lagrangian, coordinates, time) -> list[sp.Expr]:
@@ -286,7 +193,7 @@ def solve_accelerations(lagrangian, coordinates, time) -> list[sp.Expr]:
     >>> solve_accelerations(L, [th], t)
     [-g*sin(theta(t))/l]
     """
-    return list(_prepare(*_check_core(lagrangian, coordinates, time)).accelerations)
+    return list(kernel.prepare(*check_lagrangian_arguments(lagrangian, coordinates, time)).accelerations)
 
 
 def first_order_system(lagrangian, coordinates, time, parameters=None):
@@ -313,7 +220,7 @@ def first_order_system(lagrangian, coordinates, time, parameters=None):
     >>> rhs(0.0, [1.0, 0.0])
     array([ 0., -4.])
     """
-    prepared = _prepare(*_check_core(lagrangian, coordinates, time))
+    prepared = kernel.prepare(*check_lagrangian_arguments(lagrangian, coordinates, time))
     return prepared.rhs(check_parameters("parameters", parameters))
 
 
@@ -343,10 +250,10 @@ class NumericLagrangian:
     """
 
     def __init__(self, lagrangian, coordinates, time, parameters=None):
-        prepared = _prepare(*_check_core(lagrangian, coordinates, time))
+        prepared = kernel.prepare(*check_lagrangian_arguments(lagrangian, coordinates, time))
         parameters = check_parameters("parameters", parameters)
         q, v, _ = prepared.symbols
-        plain = _check_numeric(
+        plain = kernel.check_numeric(
             "lagrangian", prepared.plain(prepared.lagrangian), set(q) | set(v) | {time}, parameters
         )
         self.n = len(prepared.coordinates)
@@ -442,7 +349,7 @@ def solve_lagrange(
     >>> round(sol.q[-1, 0], 9)
     -1.0
     """
-    prepared = _prepare(*_check_core(lagrangian, coordinates, time))
+    prepared = kernel.prepare(*check_lagrangian_arguments(lagrangian, coordinates, time))
     n = len(prepared.coordinates)
     q0 = real_array("q0", q0, shape=(n,))
     qdot0 = real_array("qdot0", qdot0, shape=(n,))
@@ -450,29 +357,14 @@ def solve_lagrange(
     rtol = check_tolerance("rtol", rtol)
     atol = check_tolerance("atol", atol)
     rhs = prepared.rhs(check_parameters("parameters", parameters))
-    result = _integrate(rhs, np.concatenate([q0, qdot0]), t_eval, rtol, atol)
+    result = kernel.integrate(rhs, np.concatenate([q0, qdot0]), t_eval, rtol, atol)
     y = result.y.T
     qddot = np.array([rhs(ti, yi)[n:] for ti, yi in zip(result.t, y)])
     return LagrangeSolution(t=result.t, q=y[:, :n], qdot=y[:, n:], qddot=qddot)
 
 
-def _integrate(rhs, y0: np.ndarray, t_eval: np.ndarray, rtol: float, atol: float):
-    """solve_ivp (DOP853) of ``rhs`` from ``y0`` over the checked grid ``t_eval``; a failure raises."""
-    result = solve_ivp(
-        rhs,
-        (t_eval[0], t_eval[-1]),
-        y0,
-        method="DOP853",
-        t_eval=t_eval,
-        rtol=rtol,
-        atol=atol,
-    )
-    if not result.success:  # pragma: no cover - depends on the system
-        raise RuntimeError(f"solve_ivp failed: {result.message}")
-    return result
-
-
-def _check_solution(solution, coords) -> LagrangeSolution:
+def check_solution(solution, coords) -> LagrangeSolution:
+    """A LagrangeSolution of ``solve_lagrange`` with one column per coordinate."""
     if not isinstance(solution, LagrangeSolution):
         raise TypeError(f"solution must be a LagrangeSolution from solve_lagrange, got {solution!r}")
     if solution.q.shape[1] != len(coords):
@@ -514,20 +406,6 @@ def evaluate_on_trajectory(expression, coordinates, time, solution, parameters=N
     time = check_time("time", time)
     expression = check_expression("expression", expression)
     coords = check_coordinates("coordinates", coordinates, time)
-    solution = _check_solution(solution, coords)
+    solution = check_solution(solution, coords)
     parameters = check_parameters("parameters", parameters)
-    return _evaluate_on_trajectory(expression, coords, time, solution, parameters)
-
-
-def _evaluate_on_trajectory(expression, coords, time, solution, parameters) -> np.ndarray:
-    """:func:`evaluate_on_trajectory` on checked arguments."""
-    q, v, a = _plain_symbols(coords)
-    plain = _check_numeric(
-        "expression",
-        _to_plain(expression, coords, time, q, v, a),
-        set(q) | set(v) | set(a) | {time},
-        parameters,
-    )
-    func = sp.lambdify([time, q, v, a], plain, modules="numpy")
-    out = func(solution.t, solution.q.T, solution.qdot.T, solution.qddot.T)
-    return np.broadcast_to(np.asarray(out, dtype=float), solution.t.shape).copy()
+    return kernel.evaluate_on_trajectory(expression, coords, time, solution, parameters)

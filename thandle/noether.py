@@ -33,8 +33,9 @@ from collections.abc import Sequence
 import numpy as np
 import sympy as sp
 
+from ._kernels.lagrange import prepare
 from ._validation import real_array
-from .lagrange import _check_core, _prepare, check_expression
+from .lagrange import check_expression, check_lagrangian_arguments
 
 __all__ = [
     "noether_charge",
@@ -65,7 +66,7 @@ def _check_generator(generator, n) -> list[sp.Expr]:
 
 def _check_symmetry(lagrangian, coordinates, time, generator, boundary_term) -> tuple:
     """The checked arguments of a symmetry: L, the coordinates, the time, delta q and F."""
-    lagrangian, coords, time = _check_core(lagrangian, coordinates, time)
+    lagrangian, coords, time = check_lagrangian_arguments(lagrangian, coordinates, time)
     gen = _check_generator(generator, len(coords))
     return lagrangian, coords, time, gen, check_expression("boundary_term", boundary_term)
 
@@ -119,7 +120,7 @@ def energy_function(lagrangian, coordinates, time) -> sp.Expr:
     >>> energy_function(m * x.diff(t)**2 / 2 - k * x**2 / 2, [x], t)
     k*x(t)**2/2 + m*Derivative(x(t), t)**2/2
     """
-    lagrangian, coords, time = _check_core(lagrangian, coordinates, time)
+    lagrangian, coords, time = check_lagrangian_arguments(lagrangian, coordinates, time)
     return sp.expand(sum(q.diff(time) * lagrangian.diff(q.diff(time)) for q in coords) - lagrangian)
 
 
@@ -180,9 +181,9 @@ def conservation_defect(charge, lagrangian, coordinates, time) -> sp.Expr:
     >>> conservation_defect(x.diff(t), L, [x], t)      # momentum is not conserved in a spring
     -x(t)
     """
-    lagrangian, coords, time = _check_core(lagrangian, coordinates, time)
+    lagrangian, coords, time = check_lagrangian_arguments(lagrangian, coordinates, time)
     charge = check_expression("charge", charge)
-    accelerations = _prepare(lagrangian, coords, time).accelerations
+    accelerations = prepare(lagrangian, coords, time).accelerations
     rate = charge.diff(time).subs({q.diff(time, 2): a for q, a in zip(coords, accelerations)})
     return sp.simplify(rate)
 

@@ -138,10 +138,11 @@ def test_notebook_cells_reads_code_cells_only(tmp_path):
 
 
 def test_real_package_flip_chapter():
-    # On the real package: flip imports euler and stability.
+    # On the real package: flip's kernels import the kernels of euler and stability.
     modules = chapter_deps.package_modules(ROOT / "thandle")
     found = chapter_deps.chapter_dependencies(["from thandle.flip import flip_times\n"], modules)
-    assert {"thandle", "thandle.flip", "thandle.euler", "thandle.stability"} <= found
+    kernels = {"thandle._kernels.flip", "thandle._kernels.euler", "thandle._kernels.stability"}
+    assert {"thandle", "thandle.flip"} | kernels <= found
     assert "thandle.noether" not in found
 
 

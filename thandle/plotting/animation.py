@@ -34,8 +34,9 @@ from matplotlib.colors import to_rgba
 from matplotlib.figure import Figure
 from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
+from .._kernels.animation import handle_faces, space_motion
 from .._validation import body_axis, choice, count, nonzero_vector3, positive_number, text
-from ..animation import _handle_faces, _space_motion
+from ..animation import SpaceMotion
 from ..bodies import THandle, check_handle
 from .style import AXIS_COLORS, PALETTE
 
@@ -142,9 +143,10 @@ def spin_funcanimation(
 def _spin_funcanimation(handle: THandle, w0, duration, frames, fps, dpi, size, elev, azim, mark_axis=None):
     t = np.linspace(0.0, duration, frames)
     trace_t = np.linspace(0.0, duration, max(400, 4 * frames))
-    motion = _space_motion(handle, w0, np.union1d(t, trace_t))
+    times = np.union1d(t, trace_t)
+    motion = SpaceMotion(times, *space_motion(handle, w0, times))
     frame_index = np.searchsorted(motion.t, t)
-    faces, labels = _handle_faces(handle, 20)
+    faces, labels = handle_faces(handle, 20)
     grey, x2_colour = np.array(to_rgba("#BBBBBB")), np.array(to_rgba(AXIS_COLORS[2]))
     base = np.array([x2_colour if label == "crossbar +x2" else grey for label in labels])
     extent = 0.6 * handle.extent

@@ -16,8 +16,9 @@ import math
 
 import numpy as np
 
+from .._kernels.top import bounds_u, cubic
 from .._validation import real_array, text
-from ..top import _bounds_u, _cubic, _top_arguments
+from ..top import check_top_arguments
 from .style import AXIS_COLORS, PALETTE, new_figure
 
 __all__ = ["figure_axis", "plot_figure_axis_paths", "plot_effective_potential"]
@@ -148,11 +149,11 @@ def plot_effective_potential(I1, I3, mgl, theta0, phidot0, psidot0, thetadot0=0.
     >>> [ax.get_xlabel() for ax in fig.axes]
     ['θ (rad)', 'u = cos θ']
     """
-    args = _top_arguments(I1, I3, mgl, theta0, phidot0, psidot0, thetadot0)
+    args = check_top_arguments(I1, I3, mgl, theta0, phidot0, psidot0, thetadot0)
     size = figsize
     I1, I3, mgl, theta0, phidot0, psidot0, thetadot0 = args
-    c3, c2, c1, c0 = _cubic(*args)
-    low, high = _bounds_u(*args)
+    c3, c2, c1, c0 = cubic(*args)
+    low, high = bounds_u(*args)
     p_psi = I3 * (psidot0 + phidot0 * math.cos(theta0))
     p_phi = I1 * phidot0 * math.sin(theta0) ** 2 + p_psi * math.cos(theta0)
     energy = 0.5 * I1 * (thetadot0**2 + (phidot0 * math.sin(theta0)) ** 2) + mgl * math.cos(theta0)

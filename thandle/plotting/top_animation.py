@@ -19,8 +19,9 @@ from __future__ import annotations
 import numpy as np
 from scipy.spatial.transform import Rotation
 
+from .._kernels.top import solve
 from .._validation import count, positive_number, text
-from ..top import _solve, _top_arguments, solve_heavy_top
+from ..top import check_top_arguments, solve_heavy_top
 from .animation import animation_html
 from .style import AXIS_COLORS, PALETTE
 
@@ -61,7 +62,7 @@ def heavy_top_funcanimation(
     from matplotlib.animation import FuncAnimation
     from matplotlib.figure import Figure
 
-    args = _top_arguments(I1, I3, mgl, theta0, phidot0, psidot0, thetadot0)
+    args = check_top_arguments(I1, I3, mgl, theta0, phidot0, psidot0, thetadot0)
     duration = positive_number("duration", duration)
     frames = count("frames", frames, 2)
     fps = count("fps", fps, 1)
@@ -69,7 +70,7 @@ def heavy_top_funcanimation(
     t = np.linspace(0.0, duration, frames)
     trace_t = np.union1d(t, np.linspace(0.0, duration, max(400, 8 * frames)))
     solve_heavy_top(*args, [0.0, duration])  # refuses motions through the poles
-    angles = _solve(*args, trace_t, False)
+    angles = solve(*args, trace_t, False)
     index = np.searchsorted(trace_t, t)
     rotation = Rotation.from_euler("ZXZ", angles)
     axis = rotation.apply([0.0, 0.0, 1.0])
