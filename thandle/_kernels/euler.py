@@ -36,6 +36,7 @@ _LANDEN_BELOW = 1e-3
 
 
 def parity(p: int, q: int, r: int) -> int:
+    """+1 when the axes (p, q, r) are in cyclic order (1, 2, 3), else -1."""
     return 1 if (p, q, r) in ((0, 1, 2), (1, 2, 0), (2, 0, 1)) else -1
 
 
@@ -154,7 +155,7 @@ def jacobi(u: np.ndarray, m: float, m1: float, K: float) -> tuple[np.ndarray, ..
 
 
 def torque_free_exact(moments: np.ndarray, w0: np.ndarray, times: np.ndarray) -> np.ndarray:
-    """:func:`torque_free_exact` on checked arguments."""
+    """:func:`thandle.euler.torque_free_exact` on checked arguments."""
     # Euler's equations are homogeneous: omega(t; s w) = s omega(s t; w). Solving for the
     # unit-size w0 / s keeps tiny or huge spins clear of underflow and overflow.
     scale = float(np.max(np.abs(w0)))
@@ -180,7 +181,7 @@ def omega_at(motion: Motion, u: np.ndarray) -> np.ndarray:
 
 
 def polhode_period(moments: np.ndarray, w0: np.ndarray) -> float:
-    """:func:`polhode_period` on checked arguments (omega0 not zero)."""
+    """:func:`thandle.euler.polhode_period` on checked arguments (omega0 not zero)."""
     motion = jacobi_parameters(moments, w0)
     if motion.lam == 0.0 or motion.m1 == 0.0:
         return math.inf
@@ -188,7 +189,7 @@ def polhode_period(moments: np.ndarray, w0: np.ndarray) -> float:
 
 
 def solve_numeric(moments, w0, times, method, rtol, atol) -> np.ndarray:
-    """:func:`solve_numeric` on checked arguments."""
+    """:func:`thandle.euler.solve_numeric` on checked arguments."""
     if times[-1] == 0.0:
         return w0[None, :].copy()
     sol = solve_ivp(ivp_rhs(moments), (0.0, times[-1]), w0, method=method, t_eval=times, rtol=rtol, atol=atol)
@@ -198,7 +199,7 @@ def solve_numeric(moments, w0, times, method, rtol, atol) -> np.ndarray:
 
 
 def orientation(moments, w0, times, rtol, atol) -> tuple[Rotation, np.ndarray]:
-    """:func:`orientation` on checked arguments."""
+    """:func:`thandle.euler.orientation` on checked arguments."""
     euler = ivp_rhs(moments)
 
     def rhs(time: float, y: np.ndarray) -> np.ndarray:
