@@ -15,6 +15,8 @@ import math
 
 import numpy as np
 
+from .._kernels.poinsot import herpolhode, rotations, space_frame
+from .._kernels.polhode import ellipsoid_mesh, polhode
 from .._validation import (
     count,
     positive_number,
@@ -22,11 +24,12 @@ from .._validation import (
     real_array,
     text,
 )
-from ..poinsot import _check, _frame, _herpolhode, _rotations
-from ..polhode import _ellipsoid_mesh, _polhode, separatrices
+from ..poinsot import check_free_motion
+from ..polhode import separatrices
 from ..stability import classify_axes
+from ._marks import draw_separatrices, mark_axis_points
 from .animation import animation_html
-from .style import AXIS_COLORS, PALETTE, _draw_separatrices, _mark_axis_points, new_figure
+from .style import AXIS_COLORS, PALETTE, new_figure
 
 __all__ = [
     "plot_energy_on_sphere",
@@ -81,7 +84,7 @@ def plot_energy_on_sphere(I, J=1.0, levels=7, n=200, elev=22.0, azim=35.0):
     order = np.argsort(moments)
     T_low, T_mid, T_high = (J**2 / (2 * moments[k]) for k in order[::-1])
     fig, ax = new_figure(figsize=(6.4, 5.6), projection="3d")
-    X, Y, Z = _ellipsoid_mesh((J, J, J), 37, 73)
+    X, Y, Z = ellipsoid_mesh((J, J, J), 37, 73)
     energy = 0.5 * (X**2 / moments[0] + Y**2 / moments[1] + Z**2 / moments[2])
     norm = Normalize(T_low, T_high)
     ax.plot_surface(
@@ -98,16 +101,16 @@ def plot_energy_on_sphere(I, J=1.0, levels=7, n=200, elev=22.0, azim=35.0):
     fractions = (np.arange(1, levels + 1) - 0.5) / levels
     for T in np.concatenate([T_low + fractions * (T_mid - T_low), T_mid + fractions * (T_high - T_mid)]):
         J_T = J  # the level curve T on the sphere |J| = J is the polhode (T, J)
-        curves = _polhode(moments, T, J_T, n)  # checked: T strictly inside the range of J
+        curves = polhode(moments, T, J_T, n)  # checked: T strictly inside the range of J
         encircled = order[2] if J**2 > 2 * T * moments[order[1]] else order[0]
         for branch in curves:
             ax.plot(*branch.T, color=AXIS_COLORS[int(encircled) + 1], linewidth=1.3)
-    _draw_separatrices(ax, separatrices(moments, T_mid, n), r"separatrix $T = J^2/2I_\mathrm{mid}$")
+    draw_separatrices(ax, separatrices(moments, T_mid, n), r"separatrix $T = J^2/2I_\mathrm{mid}$")
     for status in classify_axes(moments):
         k = status.axis
         marker = {"stable": "o", "unstable": "X", "degenerate": "s"}[status.kind]
         point = J * np.eye(3)[k - 1]
-        _mark_axis_points(ax, np.stack([point, -point]), k, marker, f"axis {k}: {status.kind}")
+        mark_axis_points(ax, np.stack([point, -point]), k, marker, f"axis {k}: {status.kind}")
     for setter in (ax.set_xlim, ax.set_ylim, ax.set_zlim):
         setter(-1.05 * J, 1.05 * J)
     ax.set_box_aspect((1, 1, 1))
@@ -150,14 +153,14 @@ def plot_herpolhode(I, omega0, duration, n=3000, figsize=(5.2, 5.0)):
     >>> fig.axes[0].get_aspect()
     1.0
     """
-    free = _check(I, omega0)
+    free = check_free_motion(I, omega0)
     duration = positive_number("duration", duration)
     n = count("n", n, 2)
     t = np.linspace(0.0, duration, n)
-    points = _herpolhode(free, t)
+    points = herpolhode(free, t)
     period = free.period
     radius = np.hypot(points[:, 0], points[:, 1])
-    one_period = np.hypot(*_herpolhode(free, np.linspace(0.0, period, 2001)).T)
+    one_period = np.hypot(*herpolhode(free, np.linspace(0.0, period, 2001)).T)
     fig, ax = new_figure(figsize=figsize)
     angle = np.linspace(0.0, 2 * np.pi, 400)
     for index, r in enumerate((one_period.min(), one_period.max())):
@@ -279,22 +282,22 @@ def rolling_funcanimation(
     from matplotlib.figure import Figure
     from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
-    free = _check(I, omega0)
+    free = check_free_motion(I, omega0)
     duration = positive_number("duration", duration)
     frames = count("frames", frames, 2)
     fps = count("fps", fps, 1)
 
     t = np.linspace(0.0, duration, frames)
     fine = np.union1d(t, np.linspace(0.0, duration, max(600, 10 * frames)))
-    rotation, _, omega = _rotations(free, fine)
-    display = _frame(free)  # space -> display (X, Y, J-hat)
+    rotation, _, omega = rotations(free, fine)
+    display = space_frame(free)  # space -> display (X, Y, J-hat)
     matrices = display @ rotation.as_matrix()  # body -> display, one per time
     tip = np.einsum("nij,nj->ni", matrices, omega)  # omega in the display frame
     index = np.searchsorted(fine, t)
     height = 2 * free.T / free.J
     semi = np.sqrt(2 * free.T / free.moments)
     extent = 1.1 * float(semi.max())
-    polhode_body = _rotations(free, np.linspace(0.0, free.period, 300))[2]
+    polhode_body = rotations(free, np.linspace(0.0, free.period, 300))[2]
 
     fig = Figure(figsize=figsize, dpi=dpi)
     ax = fig.add_axes((0.0, 0.0, 1.0, 0.92), projection="3d")
