@@ -62,6 +62,9 @@ def timed(folder: Path, command: list[str], before=None, must_pass: bool = True)
     wall = time.perf_counter() - start
     after = resource.getrusage(resource.RUSAGE_CHILDREN)
     cpu = (after.ru_utime - usage.ru_utime) + (after.ru_stime - usage.ru_stime)
+    if done.returncode != 0:
+        (folder / "_build").mkdir(exist_ok=True)
+        (folder / "_build" / "compare-failed.log").write_text(done.stdout + done.stderr)
     if done.returncode != 0 and must_pass:
         sys.exit(f"{' '.join(command)} failed in {folder}:\n{done.stdout[-3000:]}\n{done.stderr[-3000:]}")
     return {"wall_s": wall, "cpu_s": cpu, "load": load, "passed": done.returncode == 0}
