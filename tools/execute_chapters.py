@@ -199,10 +199,16 @@ def main(argv: list[str] | None = None) -> int:
         print("execute_chapters: needs execute_notebooks: cache without run_in_temp", file=sys.stderr)
         return 2
     os.environ.setdefault("SYMPY_CACHE_SIZE", str(SYMPY_CACHE_SIZE))
-    from kernel_forkserver import use_forked_kernels
+    from kernel_forkserver import ForkServer, use_forked_kernels
 
-    use_forked_kernels(fork=args.fork)
-    return _fill(args, config)
+    use_forked_kernels()
+    # The server imports the libraries while the stale chapters are found.
+    server = ForkServer() if args.fork else None
+    try:
+        return _fill(args, config, server)
+    finally:
+        if server is not None:
+            server.close()
 
 
 def _stale(chapters, old, cache, force) -> list[Path]:
@@ -225,7 +231,7 @@ def _stale(chapters, old, cache, force) -> list[Path]:
     return stale
 
 
-def _fill(args, config: dict) -> int:
+def _fill(args, config: dict, server) -> int:
     """Execute and cache the stale chapters of ``args``."""
     chapters = [Path(c).resolve() for c in args.chapters] or toc_notebooks()
     old = json.loads(DEPS_FILE.read_text()) if DEPS_FILE.is_file() else {}
@@ -245,6 +251,8 @@ def _fill(args, config: dict) -> int:
     start = time.perf_counter()
     # The longest chapters first, by last recorded time, so the workers finish together.
     stale.sort(key=lambda p: -(times.get(str(p.relative_to(ROOT)), {}).get("total_s") or 0))
+    if stale and server is not None:
+        server.wait_ready()  # before the pool forks: the workers inherit its address
     workers = max(1, min(args.jobs, len(stale)))
     with ProcessPoolExecutor(max_workers=workers, initializer=_start_worker) as pool:
         futures = {

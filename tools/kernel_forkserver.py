@@ -2,12 +2,10 @@
 
 A fresh ``python -m ipykernel_launcher`` spends 2-3 s of a core on imports (NumPy, SciPy,
 SymPy, Matplotlib, ipykernel, myst-nb's ``glue``) before a chapter's first cell has done
-anything, for each chapter of each run. Python's multiprocessing fork server pays that once
-per process that starts kernels: ``multiprocessing.get_context("forkserver")`` with
-``set_forkserver_preload(["kernel_preload"])`` (both documented) starts a server that imports
-:mod:`kernel_preload`, and each kernel is a :class:`multiprocessing.Process` forked from it
-that runs ``ipykernel_launcher`` with the argument list, environment and working directory
-the kernel manager asked for, in its own session.
+anything, for each chapter of each run. A fork server pays that once: it imports the
+:data:`PRELOAD` modules and computes :data:`SHARED_RESULTS`, then forks one child per kernel,
+and the child runs ``ipykernel_launcher`` with the argument list, environment and working
+directory the kernel manager asked for, in its own session.
 
 Kernels reach it through jupyter_client's documented extension point for starting kernels,
 a kernel provisioner: :class:`ForkedKernelProvisioner` is registered under the entry point
@@ -15,79 +13,189 @@ group ``jupyter_client.kernel_provisioners`` as ``thandle-forked`` (``pyproject.
 named in the metadata of the ``python3`` kernel spec that :func:`use_forked_kernels` writes
 under ``_build/jupyter`` and puts first on ``JUPYTER_PATH``. Any client that starts a kernel
 by its spec (nbclient for the cache fill, nbval under pytest) then gets a forked kernel,
-while a reader's Jupyter, which never sees that folder, starts ordinary ones. The
-provisioner forks only where ``THANDLE_FORK_KERNELS=1`` (:func:`use_forked_kernels` sets
-it); else it launches the ordinary way. With ``THANDLE_REFUSE_KERNELS=1`` it refuses to
-start any kernel: `make book` sets that for Sphinx, which must take every chapter from the
-execution cache.
+while a reader's Jupyter, which never sees that folder, starts ordinary ones. Without a
+running server (``THANDLE_KERNEL_SERVER`` unset) the provisioner launches the ordinary way.
+With ``THANDLE_REFUSE_KERNELS=1`` it refuses to start any kernel: `make book` sets that for
+Sphinx, which must take every chapter from the execution cache.
+
+The server never imports ``thandle.plotting`` or ``matplotlib.pyplot``: both register
+display hooks with the running IPython shell, which must happen inside the kernel.
 """
 
 from __future__ import annotations
 
+import gc
 import json
-import multiprocessing
 import os
-import runpy
 import signal
+import socket
 import subprocess
 import sys
+import tempfile
+import time
 from pathlib import Path
 
 from jupyter_client.provisioning import LocalProvisioner
 
-PROVISIONER = "thandle-forked"
-FORK = "THANDLE_FORK_KERNELS"
-REFUSE = "THANDLE_REFUSE_KERNELS"
-ROOT = Path(__file__).resolve().parent.parent
+#: Imported by the server before it forks; each is imported by (nearly) every chapter.
+PRELOAD = (
+    "numpy",
+    "scipy.integrate",
+    "scipy.optimize",
+    "scipy.spatial.transform",
+    "scipy.special",
+    "scipy.linalg",
+    "sympy",
+    "sympy.physics.units",  # imported by sympy's simplify on its first call
+    "mpmath",
+    "matplotlib",
+    "matplotlib.figure",
+    "matplotlib.backends.backend_agg",
+    "matplotlib.animation",
+    "IPython",
+    "IPython.display",
+    "ipykernel.kernelapp",
+    "ipykernel.ipkernel",
+    "ipykernel.debugger",
+    "myst_nb.ext.glue",
+)
+
+#: ``functools.cache``-d results of ``thandle`` that many chapters use (the T-handle's
+#: integrals, moments and region boundaries, about 1.2 s of SymPy): computed once in the
+#: server, inherited by every kernel. Pure SymPy: nothing that hooks into a shell.
+SHARED_RESULTS = (
+    "thandle.symbolic:integrand_table",
+    "thandle.symbolic:component_integrals",
+    "thandle.symbolic:volume",
+    "thandle.symbolic:center_of_mass",
+    "thandle.symbolic:ratio_moments",
+    "thandle.boundaries:equal_moment_conditions",
+    "thandle.boundaries:boundary_curves",
+    "thandle.boundaries:boundary_asymptote",
+)
+SHELL_HOOKED = ("thandle.plotting", "matplotlib.pyplot")
 INLINE_BACKEND = "module://matplotlib_inline.backend_inline"
 
-FORKSERVER = multiprocessing.get_context("forkserver")
-FORKSERVER.set_forkserver_preload(["kernel_preload"])
+PROVISIONER = "thandle-forked"
+SERVER = "THANDLE_KERNEL_SERVER"  # the server's socket
+REFUSE = "THANDLE_REFUSE_KERNELS"
+ROOT = Path(__file__).resolve().parent.parent
 
 
-def _become_kernel(argv: list[str], env: dict, cwd: str, quiet: bool, started) -> None:
-    """In the forked child: run ``python -m ipykernel_launcher <argv[3:]>`` as asked."""
-    os.setsid()  # jupyter_client signals the kernel's process group
-    started.send(True)
-    started.close()
-    if quiet:
-        devnull = os.open(os.devnull, os.O_WRONLY)
-        os.dup2(devnull, 2)
-        os.close(devnull)
-    os.chdir(cwd)
-    os.environ.clear()
-    os.environ.update(env)
+def _serve(address: str) -> None:
+    import importlib
+
     os.environ.setdefault("MPLBACKEND", INLINE_BACKEND)
-    # ipykernel exits when its parent, the fork server, is gone.
-    sys.argv = ["ipykernel_launcher", *argv[3:], f"--IPKernelApp.parent_handle={os.getppid()}"]
-    from kernel_preload import FRESH_PATH
+    os.environ["PYDEVD_DISABLE_FILE_VALIDATION"] = "1"  # debugpy's warning on frozen modules
+    for name in PRELOAD:
+        importlib.import_module(name)
+    for name in SHARED_RESULTS:
+        module, function = name.split(":")
+        getattr(importlib.import_module(module), function)()
+    hooked = [name for name in SHELL_HOOKED if name in sys.modules]
+    if hooked:
+        raise RuntimeError(f"the fork server imported {hooked}, which must be imported inside a kernel")
+    # What the server holds lives as long as its kernels: left out of their collections.
+    gc.freeze()
+    signal.signal(signal.SIGCHLD, lambda *_: _reap())  # kernels' CPU time counts as ours
+    listener = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
+    listener.bind(address)
+    listener.listen(16)
+    print("ready", flush=True)
+    # The caller holds our stdin: when it closes (or the caller dies), stop serving.
+    import selectors
 
-    sys.path[:] = [cwd, *FRESH_PATH]
-    runpy.run_module("ipykernel_launcher", run_name="__main__", alter_sys=True)
+    watch = selectors.DefaultSelector()
+    watch.register(listener, selectors.EVENT_READ)
+    watch.register(sys.stdin, selectors.EVENT_READ)
+    while all(key.fileobj is listener for key, _ in watch.select()):
+        connection, _ = listener.accept()
+        with connection, connection.makefile("rwb") as stream:
+            request = json.loads(stream.readline())
+            session_ready, child_ready = os.pipe()
+            pid = os.fork()
+            if pid == 0:
+                listener.close()
+                os.close(session_ready)
+                _become_kernel(request, child_ready)
+            os.close(child_ready)
+            os.read(session_ready, 1)  # the child leads its own session before we answer
+            os.close(session_ready)
+            stream.write(f"{pid}\n".encode())
+
+
+def _reap() -> None:
+    try:
+        while os.waitpid(-1, os.WNOHANG)[0]:
+            pass
+    except ChildProcessError:
+        pass
+
+
+def _become_kernel(request: dict, ready: int) -> None:
+    """In the forked child: become ``python -m ipykernel_launcher <args>``; never returns."""
+    import runpy
+
+    status = 1
+    try:
+        signal.signal(signal.SIGCHLD, signal.SIG_DFL)
+        os.setsid()  # jupyter_client signals the kernel's process group
+        os.write(ready, b"s")
+        os.close(ready)
+        devnull = os.open(os.devnull, os.O_RDWR)
+        os.dup2(devnull, 0)
+        if request["quiet"]:
+            os.dup2(devnull, 2)
+        os.dup2(2, 1)  # the server's stdout is its caller's pipe, not the kernel's
+        os.close(devnull)
+        os.chdir(request["cwd"])
+        os.environ.clear()
+        os.environ.update(request["env"])
+        os.environ.setdefault("MPLBACKEND", INLINE_BACKEND)
+        sys.stdin = open(0, closefd=False)  # noqa: SIM115
+        sys.stdout = open(1, "w", closefd=False)  # noqa: SIM115
+        # ipykernel exits when its parent, this server, is gone.
+        sys.argv = ["ipykernel_launcher", *request["argv"][3:], f"--IPKernelApp.parent_handle={os.getppid()}"]
+        sys.path[0] = request["cwd"]
+        runpy.run_module("ipykernel_launcher", run_name="__main__", alter_sys=True)
+        status = 0
+    except SystemExit as exit_:
+        status = exit_.code if isinstance(exit_.code, int) else 0
+    except BaseException:
+        import traceback
+
+        traceback.print_exc()
+    finally:
+        sys.stdout.flush()
+        sys.stderr.flush()
+        os._exit(status)
 
 
 class ForkedKernel:
-    """What jupyter_client's provisioner uses of :class:`subprocess.Popen`, for a kernel
-    that is a :class:`multiprocessing.Process`."""
+    """What jupyter_client's provisioner uses of :class:`subprocess.Popen`, for a kernel that
+    is the server's child (the server reaps it): "alive" means "the pid exists"."""
 
     stdin = stdout = stderr = None
 
-    def __init__(self, process: multiprocessing.Process) -> None:
-        self.process = process
-        self.pid = process.pid
-
-    @property
-    def returncode(self) -> int | None:
-        return self.process.exitcode
+    def __init__(self, pid: int) -> None:
+        self.pid = pid
+        self.returncode: int | None = None
 
     def poll(self) -> int | None:
-        return self.process.exitcode
+        if self.returncode is None:
+            try:
+                os.kill(self.pid, 0)
+            except ProcessLookupError:
+                self.returncode = 0
+        return self.returncode
 
     def wait(self, timeout: float | None = None) -> int:
-        self.process.join(timeout)
-        if self.process.exitcode is None:
-            raise subprocess.TimeoutExpired("kernel", timeout)
-        return self.process.exitcode
+        deadline = None if timeout is None else time.monotonic() + timeout
+        while self.poll() is None:
+            if deadline is not None and time.monotonic() > deadline:
+                raise subprocess.TimeoutExpired("kernel", timeout)
+            time.sleep(0.02)
+        return self.returncode
 
     def send_signal(self, signum: int) -> None:
         if self.poll() is None:
@@ -109,8 +217,20 @@ def forkable(argv: list[str]) -> bool:
     )
 
 
+def _connect(connection: socket.socket, address: str, wait_s: float = 120.0) -> None:
+    """Connect to the server, waiting while it is still importing (no socket yet)."""
+    deadline = time.monotonic() + wait_s
+    while True:
+        try:
+            return connection.connect(address)
+        except (FileNotFoundError, ConnectionRefusedError):
+            if time.monotonic() > deadline:
+                raise RuntimeError(f"no kernel fork server answers at {address}") from None
+            time.sleep(0.05)
+
+
 class ForkedKernelProvisioner(LocalProvisioner):
-    """jupyter_client's local provisioner, forking the kernel where that is asked for."""
+    """jupyter_client's local provisioner, launching through the fork server when one runs."""
 
     async def launch_kernel(self, cmd: list[str], **kwargs):
         if os.environ.get(REFUSE) == "1":
@@ -121,28 +241,59 @@ class ForkedKernelProvisioner(LocalProvisioner):
         stderr = kwargs.get("stderr")
         quiet = getattr(stderr, "name", None) == os.devnull  # nbval's kernels
         plain = kwargs.get("stdin") or kwargs.get("stdout") or (stderr and not quiet)
-        if os.environ.get(FORK) != "1" or not forkable(cmd) or plain or kwargs.get("independent"):
+        if not os.environ.get(SERVER) or not forkable(cmd) or plain or kwargs.get("independent"):
             return await super().launch_kernel(cmd, **kwargs)
         from compat import check_versions
 
         check_versions(("jupyter_client",))  # it sets LocalProvisioner's process, pid and pgid
         env = dict(kwargs.get("env") or os.environ)
         cwd = str(kwargs.get("cwd") or os.getcwd())
-        started, child_end = FORKSERVER.Pipe(duplex=False)
-        process = FORKSERVER.Process(target=_become_kernel, args=(list(cmd), env, cwd, quiet, child_end))
-        process.start()
-        child_end.close()
-        started.recv()  # the child leads its own session before anyone signals it
-        self.process = ForkedKernel(process)
-        self.pid = self.pgid = process.pid
+        request = {"argv": list(cmd), "env": env, "cwd": cwd, "quiet": quiet}
+        with socket.socket(socket.AF_UNIX, socket.SOCK_STREAM) as connection:
+            _connect(connection, os.environ[SERVER])
+            stream = connection.makefile("rwb")
+            stream.write(json.dumps(request).encode() + b"\n")
+            stream.flush()
+            self.process = ForkedKernel(int(stream.readline()))
+        self.pid = self.pgid = self.process.pid
         self.cwd = cwd
         return self.connection_info
 
 
-def use_forked_kernels(folder: Path = ROOT / "_build" / "jupyter", fork: bool = True) -> None:
-    """Write the ``python3`` kernel spec that names the provisioner, put it first on
-    ``JUPYTER_PATH`` and (``fork``) ask for forked kernels, for this process and the ones it
-    starts."""
+class ForkServer:
+    """A fork server, a child of this process. Its address is in ``os.environ`` at once, for
+    this process and those it starts; a kernel asked for before the server is ready waits."""
+
+    def __init__(self) -> None:
+        self.folder = tempfile.TemporaryDirectory(prefix="thandle-kernels-")
+        self.address = os.path.join(self.folder.name, "server")
+        self.process = subprocess.Popen(
+            [sys.executable, __file__, "--serve", self.address], stdin=subprocess.PIPE, stdout=subprocess.PIPE
+        )
+        self._ready = False
+        os.environ[SERVER] = self.address
+
+    def wait_ready(self) -> ForkServer:
+        """Return once the server has imported the libraries and takes requests."""
+        if not self._ready:
+            said = self.process.stdout.readline()
+            if said.strip() != b"ready":
+                raise RuntimeError(f"the kernel fork server did not start (it said {said!r})")
+            self._ready = True
+        return self
+
+    def close(self) -> None:
+        """Stop serving; kernels still running keep running until they are shut down."""
+        if os.environ.get(SERVER) == self.address:
+            del os.environ[SERVER]
+        self.process.stdin.close()
+        self.process.wait()
+        self.folder.cleanup()
+
+
+def use_forked_kernels(folder: Path = ROOT / "_build" / "jupyter") -> None:
+    """Write the ``python3`` kernel spec that names the provisioner and put it first on
+    ``JUPYTER_PATH``, for this process and the ones it starts."""
     spec = Path(folder) / "kernels" / "python3" / "kernel.json"
     spec.parent.mkdir(parents=True, exist_ok=True)
     spec.write_text(
@@ -158,16 +309,16 @@ def use_forked_kernels(folder: Path = ROOT / "_build" / "jupyter", fork: bool = 
     )
     paths = [str(folder), *filter(None, os.environ.get("JUPYTER_PATH", "").split(os.pathsep))]
     os.environ["JUPYTER_PATH"] = os.pathsep.join(dict.fromkeys(paths))
-    if fork:
-        os.environ[FORK] = "1"
-    else:
-        os.environ.pop(FORK, None)
 
 
 def reader_environment() -> dict[str, str]:
     """This process's environment without the forked-kernel settings, as a reader's Jupyter
     sees it: for the processes that must start kernels the ordinary way (Voila, a fresh
     Binder venv, which cannot import this module)."""
-    env = {key: value for key, value in os.environ.items() if key not in (FORK, REFUSE)}
+    env = {key: value for key, value in os.environ.items() if key not in (SERVER, REFUSE)}
     env.pop("JUPYTER_PATH", None)
     return env
+
+
+if __name__ == "__main__" and sys.argv[1:2] == ["--serve"]:
+    _serve(sys.argv[2])

@@ -80,13 +80,16 @@ def pytest_addhooks(pluginmanager) -> None:
     pluginmanager.add_hookspecs(_Hooks)
 
 
+_SERVER = []
+
+
 def pytest_configure(config) -> None:
     """Under nbval, fork the chapters' kernels from a server that has imported the libraries.
 
-    Set in the main process, whose environment pytest-xdist's workers inherit; each process
-    that starts kernels has its own fork server. A forked kernel could hide one thing a fresh
-    one shows: a submodule used as an attribute that only the server imported;
-    ``tests/book/test_chapter_imports.py`` checks every chapter for that.
+    One server for the run, started by the main process (pytest-xdist's workers inherit its
+    address). A forked kernel could hide one thing a fresh one shows: a submodule used as an
+    attribute that only the server imported; ``tests/book/test_chapter_imports.py`` checks
+    every chapter for that.
     """
     nbval = config.getoption("nbval", False) or config.getoption("nbval_lax", False)
     if not nbval:
@@ -94,11 +97,17 @@ def pytest_configure(config) -> None:
     from compat import check_versions
 
     check_versions(("nbval", "jupyter_client"))
-    if hasattr(config, "workerinput"):
+    if os.environ.get("THANDLE_FRESH_KERNELS") == "1" or hasattr(config, "workerinput"):
         return
-    from kernel_forkserver import use_forked_kernels
+    from kernel_forkserver import ForkServer, use_forked_kernels
 
-    use_forked_kernels(fork=os.environ.get("THANDLE_FRESH_KERNELS") != "1")
+    use_forked_kernels()
+    _SERVER.append(ForkServer())
+
+
+def pytest_unconfigure(config) -> None:
+    while _SERVER:
+        _SERVER.pop().close()
 
 
 #: Per nbval notebook collector (``IPyNbFile``): the fresh outputs of its cells so far, and

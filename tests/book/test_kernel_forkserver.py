@@ -1,8 +1,7 @@
 """tools/kernel_forkserver.py: a forked kernel runs a notebook as a fresh one would.
 
-The executions run in a new Python each: the kernel spec, ``JUPYTER_PATH`` and
-``THANDLE_FORK_KERNELS`` are set in the environment of the process that starts the kernels,
-whose multiprocessing fork server forks them.
+The executions run in a new Python each: the kernel spec, ``JUPYTER_PATH`` and the server's
+address are set in the environment of the process that starts the kernels.
 """
 
 from __future__ import annotations
@@ -62,16 +61,20 @@ RUNNER = """
 import json, os, sys
 sys.path.insert(0, {tools!r})
 import execute_chapters
-from kernel_forkserver import use_forked_kernels
+from kernel_forkserver import ForkServer, use_forked_kernels
 
 use_forked_kernels({spec!r})
 probes = json.loads({probes!r})
-results = {{"runner_pid": os.getpid()}}
+server = ForkServer().wait_ready()
+results = {{"server_pid": server.process.pid}}
 runs = [(name, False) for name in probes]
 runs += [(name, True) for name, (_, _, forks) in probes.items() for _ in range(forks)]
 for name, fork in runs:
     path, cwd, _ = probes[name]
-    os.environ["THANDLE_FORK_KERNELS"] = "1" if fork else "0"
+    if fork:
+        os.environ["THANDLE_KERNEL_SERVER"] = server.address
+    else:
+        os.environ.pop("THANDLE_KERNEL_SERVER", None)
     outcome = execute_chapters.execute_one(path, cwd, 120, False)
     cells = [] if outcome["notebook"] is None else outcome["notebook"].cells
     results.setdefault(name, {{}}).setdefault(str(fork), []).append({{
@@ -83,6 +86,7 @@ for name, fork in runs:
                                if o["output_type"] in ("display_data", "execute_result")]}}
                     for cell in cells],
     }})
+server.close()
 print(json.dumps(results))
 """
 
@@ -129,11 +133,9 @@ def test_a_forked_kernel_shows_what_a_fresh_kernel_shows(probe_runs):
     same = [[cell for i, cell in enumerate(run["outputs"]) if i != 1] for run in (*forked, fresh)]
     assert same[0] == same[1] == same[2]
     first, parent, figure, handle = fresh["outputs"]
-    # a fresh kernel's parent is the process that started it; the forked kernels' is the
-    # one fork server of that process
-    servers = {int(run["outputs"][1]["stdout"]) for run in forked}
-    assert int(parent["stdout"]) == probe_runs["runner_pid"]
-    assert len(servers) == 1 and probe_runs["runner_pid"] not in servers
+    # the forked kernels' parent is the server; a fresh one's is the process that started it
+    assert [int(run["outputs"][1]["stdout"]) for run in forked] == [probe_runs["server_pid"]] * 2
+    assert int(parent["stdout"]) != probe_runs["server_pid"]
     # Neither thandle.plotting nor pyplot was imported before the first cell (both hook
     # into the shell).
     said = first["stdout"].splitlines()
@@ -143,6 +145,7 @@ def test_a_forked_kernel_shows_what_a_fresh_kernel_shows(probe_runs):
     assert str(TOOLS) not in said[2]  # the server's own folder is not on the kernel's path
     assert figure == {"stdout": "3.141593\n", "shown": [["image/png", "text/plain"]]}, figure
     assert handle == {"stdout": "2\n", "shown": []}
+    assert probe_runs["server_pid"] is not None
 
 
 def test_a_forked_kernel_inherits_the_shared_results(probe_runs):
@@ -162,10 +165,11 @@ def test_a_failing_cell_is_reported_by_a_forked_kernel(probe_runs):
 NBVAL_RUNNER = """
 import json, os, sys
 sys.path.insert(0, {tools!r})
-from kernel_forkserver import use_forked_kernels
+from kernel_forkserver import ForkServer, use_forked_kernels
 from nbval.kernel import RunningKernel
 
 use_forked_kernels({spec!r})
+server = ForkServer().wait_ready()
 kernel = RunningKernel("python3", cwd={cwd!r})   # as nbval starts a chapter's kernel
 kernel.kc.execute("import os, sys\\n"
                   "print(os.getppid(), os.readlink('/proc/self/fd/2'), 'numpy' in sys.modules)")
@@ -177,16 +181,17 @@ while True:
     if message["msg_type"] == "status" and message["content"]["execution_state"] == "idle" and said:
         break
 kernel.stop()
-print(json.dumps({{"said": said.split(), "runner": os.getpid()}}))
+server.close()
+print(json.dumps({{"said": said.split(), "server": server.process.pid}}))
 """
 
 
 def test_nbvals_kernel_is_forked(tmp_path):
     """nbval's kernels, launched with stderr=/dev/null, are forked (their parent is the
-    fork server, whose imports are there) and keep their stderr quiet, as nbval asked."""
+    server, whose imports are there) and keep their stderr quiet, as nbval asked."""
     result = _run_script(NBVAL_RUNNER, tmp_path / "no-notebook")  # the kernel starts in tmp_path
     parent, stderr, preloaded = result["said"]
-    assert int(parent) != result["runner"]
+    assert int(parent) == result["server"]
     assert stderr == "/dev/null" and preloaded == "True"
 
 

@@ -9,6 +9,9 @@ import nbformat
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "tools"))
 
+import execute_chapters  # noqa: E402
+import kernel_forkserver  # noqa: E402
+import pytest  # noqa: E402
 from execute_chapters import merge_stream_chunks  # noqa: E402
 from myst_nb.core.utils import coalesce_streams  # noqa: E402
 
@@ -56,3 +59,24 @@ def test_cells_without_outputs_are_left_alone():
     notebook.cells = [nbformat.v4.new_markdown_cell("text"), nbformat.v4.new_code_cell("x = 1")]
     merge_stream_chunks(notebook)
     assert "outputs" not in notebook.cells[0] and notebook.cells[1].outputs == []
+
+
+class _Server:
+    closed = False
+
+    def close(self):
+        self.closed = True
+
+
+@pytest.mark.parametrize("fill", [lambda *a: 0, lambda *a: 1 / 0])
+def test_the_fork_server_is_closed_when_the_fill_returns(monkeypatch, fill):
+    """Closed however the fill ends: no server outlives it."""
+    server = _Server()
+    monkeypatch.setattr(kernel_forkserver, "ForkServer", lambda: server)
+    monkeypatch.setattr(kernel_forkserver, "use_forked_kernels", lambda: None)
+    monkeypatch.setattr(execute_chapters, "_fill", fill)
+    try:
+        assert execute_chapters.main(["--jobs", "1"]) == 0
+    except ZeroDivisionError:
+        pass
+    assert server.closed
