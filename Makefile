@@ -122,7 +122,7 @@ lab: $(STAMP)
 # failing cell shows no traceback. Outputs appear as their cells finish.
 EXPLORER_PORT ?= 8866
 explorer: $(STAMP)
-	cd chapters && $(CURDIR)/$(BIN)/voila 18-explorer.ipynb --no-browser --port=$(EXPLORER_PORT) \
+	cd chapters && $(abspath $(BIN))/voila 18-explorer.ipynb --no-browser --port=$(EXPLORER_PORT) \
 	    --Voila.ip=127.0.0.1 --Voila.root_dir=$(CURDIR)/chapters \
 	    '--VoilaConfiguration.file_allowlist=.*\.(png|jpg|gif|svg)' \
 	    --VoilaConfiguration.show_tracebacks=False --VoilaConfiguration.progressive_rendering=True

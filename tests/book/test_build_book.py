@@ -29,7 +29,7 @@ sys.path.insert(0, str(ROOT / "tools"))
 
 from chapter_deps import toc_notebooks  # noqa: E402
 
-VENV = ROOT / ".venv"
+VENV = Path(sys.executable).parent.parent  # the venv running the tests
 DATA_FILE = "thandle/errata/slips.toml"
 #: What the copy keeps of `make book`'s _build: the execution cache and what says what it holds.
 CACHE = (

@@ -20,7 +20,8 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
 TOOLS = ROOT / "tools"
-SPHINX = [str(ROOT / ".venv" / "bin" / "sphinx-build"), "-W", "--keep-going", "-q"]
+#: The sphinx-build of the environment running the tests (`make test` runs them in its venv).
+SPHINX = [str(Path(sys.executable).parent / "sphinx-build"), "-W", "--keep-going", "-q"]
 #: The environment `make book` gives Sphinx (see SPHINX_ENV in the Makefile).
 BOOK_ENV = {
     "PYTHONPATH": str(TOOLS),
