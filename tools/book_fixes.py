@@ -23,10 +23,16 @@
   stayed in ``_build/html`` and still answered links and searches of the site.
   :func:`_remove_stale_pages` deletes, in every folder that holds pages, each ``.html``
   that no source document of the book writes.
+- Python's garbage collector: a build makes millions of small objects that live until it
+  ends (doctrees, the environment), and with the default thresholds the collector walks
+  them again and again. :data:`GC_THRESHOLDS` (``gc.set_threshold``, set when Sphinx loads
+  the extensions, before it starts its parallel workers) lets the youngest generation grow
+  to 100,000 objects first: the book's Sphinx step took 21.5 s instead of 27.2 s.
 """
 
 from __future__ import annotations
 
+import gc
 from pathlib import Path
 
 
@@ -84,7 +90,12 @@ def _remove_stale_pages(app, exception) -> None:
                 written.unlink()
 
 
+#: Collection thresholds of the build (Python's defaults: 700, 10, 10).
+GC_THRESHOLDS = (100_000, 50, 100)
+
+
 def setup(app):
+    gc.set_threshold(*GC_THRESHOLDS)
     app.connect("build-finished", _remove_stale_pages)
     app.connect("config-inited", _repository_buttons)
     # After myst-nb's own html-page-context handler, which adds the per-page scripts.
