@@ -135,9 +135,10 @@ binder-check:
 bench: $(STAMP) $(ASSETS)
 	$(BIN)/python benchmarks/run_all.py
 
-# Cold `make book` and `make check` of BASE against HEAD, alternated (benchmarks/compare.py).
+# Cold `make book` and `make check` of BASE against HEAD, alternated (benchmarks/compare.py);
+# COMPARE="--test --parts" adds one `make test` each and the speed-only parts.
 compare: $(STAMP) $(ASSETS)
-	$(BIN)/python benchmarks/compare.py $(BASE)
+	$(BIN)/python benchmarks/compare.py $(BASE) $(COMPARE)
 
 clean:
 	rm -rf _build vendor conf.py
