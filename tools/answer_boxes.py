@@ -26,6 +26,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from docutils import nodes
+from execution_stamps import note_folder
 
 PAGE_ENV = "THANDLE_PAGE_EXERCISES"  # thandle._page_checks.PAGE_ENV
 SPEC_CLASS = "thandle-exercise-spec"  # thandle._page_checks.SPEC_CLASS
@@ -81,10 +82,8 @@ FILES = "answer-boxes"
 def _note_files(app, docname: str, source: list[str]) -> None:
     """A page with an auto-checked exercise depends on the answer boxes' files, so that an
     edit of them rewrites the page (and Sphinx copies the new files into _static)."""
-    folder = Path(app.srcdir) / FILES
-    if "thandle.exercises" in source[0] and folder.is_dir():
-        for path in sorted(folder.iterdir()):
-            app.env.note_dependency(str(path.resolve()))
+    if "thandle.exercises" in source[0]:
+        note_folder(app, Path(app.srcdir) / FILES)
 
 
 def setup(app):

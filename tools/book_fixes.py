@@ -35,6 +35,8 @@ from __future__ import annotations
 import gc
 from pathlib import Path
 
+from compat import script_attribute, script_file, script_identity
+
 
 def _fix_page(app, pagename, templatename, context, doctree) -> None:
     if not context.get("default_mode"):
@@ -45,7 +47,7 @@ def _fix_page(app, pagename, templatename, context, doctree) -> None:
     seen, unique = set(), []
     for script in scripts:
         # The duplicate differs only in filename None versus "" (no file, inline body).
-        key = (script.filename or "", script.priority, tuple(sorted(script.attributes.items())))
+        key = script_identity(script)
         if key not in seen:
             seen.add(key)
             unique.append(script)
@@ -59,10 +61,9 @@ WIDGET_FILES = ("require.js", "embed-amd.js")
 
 
 def _is_widget_script(script) -> bool:
-    filename = (script.filename or "").rsplit("/", 1)[-1]
     return (
-        filename in WIDGET_FILES
-        or script.attributes.get("type") == "application/vnd.jupyter.widget-state+json"
+        script_file(script) in WIDGET_FILES
+        or script_attribute(script, "type") == "application/vnd.jupyter.widget-state+json"
     )
 
 

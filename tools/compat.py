@@ -20,13 +20,21 @@ entry are in ``tests/book/test_parallel_build.py``.
    registered again (Sphinx's public ``add_domain(..., override=True)``) as a subclass
    that merges nothing.
 
-The other tools use public APIs only; ``tests/book/nbval_reuse.py`` reads nbval's test
-items (``IPyNbCell``, its ``parent.kernel``), nbval having no other way to run code in a
-chapter's kernel, and is guarded here as well. ``tools/kernel_forkserver.py`` subclasses
-jupyter_client's ``LocalProvisioner`` and sets its ``process``, ``pid`` and ``pgid`` (checked
-against :data:`VERIFIED` when it forks a kernel); ``tools/book_fixes.py`` reads the
-``filename``, ``priority`` and ``attributes`` of the script objects in Sphinx's page context
-(checked with Sphinx's version at set-up).
+3. Reads of objects that the libraries document no interface for, each behind a function
+   here, checked against :data:`VERIFIED` where it is used:
+
+   - nbval's test items (:func:`is_nbval_cell`, :func:`nbval_cell`, :func:`nbval_outputs`,
+     :func:`nbval_notebook`, :func:`run_in_nbval_kernel`): nbval has no other way to run code
+     in a chapter's kernel (``tests/book/nbval_reuse.py``: a third execution of every chapter
+     less per `make test`);
+   - jupyter_client's ``LocalProvisioner`` attributes ``process``, ``pid``, ``pgid`` and
+     ``cwd`` (:func:`adopt_kernel_process`), set for a kernel the book's fork server started
+     (``tools/kernel_forkserver.py``);
+   - the ``filename``, ``priority`` and ``attributes`` of the script objects in Sphinx's page
+     context (:func:`script_identity`), to drop sphinx-thebe's duplicate inline script
+     (``tools/book_fixes.py``).
+
+The other tools use Sphinx's, docutils' and jupyter-cache's public APIs only.
 """
 
 from __future__ import annotations
@@ -75,6 +83,88 @@ def mergeable_proof_domain():
             return None
 
     return MergeableProofDomain
+
+
+def is_nbval_cell(item) -> bool:
+    """True for a test item nbval made of a notebook's code cell (its parent holds the kernel)."""
+    return type(item).__name__ == "IPyNbCell" and hasattr(item.parent, "kernel")
+
+
+def nbval_cell(item):
+    """The notebook cell (a dict) of an nbval cell item."""
+    return item.cell
+
+
+def nbval_outputs(item) -> list:
+    """The outputs nbval's run of the cell item produced."""
+    return item.test_outputs
+
+
+def nbval_notebook(collector):
+    """The notebook (nbformat) of nbval's collector of one notebook, or None."""
+    return getattr(collector, "nb", None)
+
+
+def run_in_nbval_kernel(collector, code: str, timeout: float) -> tuple[list[dict], str | None]:
+    """Run ``code`` in the still-running kernel of nbval's notebook ``collector``.
+
+    Returns the outputs (stream, results, an error as ``ename``/``evalue``) and the traceback
+    of an error (None without one), once the kernel is idle and its messages are all read.
+    Raises RuntimeError if the kernel is not running (also for empty ``code``).
+    """
+    from queue import Empty
+
+    kernel = collector.kernel
+    if kernel is None or not kernel.is_alive():
+        raise RuntimeError("the notebook's nbval kernel is not running")
+    if not code.strip():
+        return [], None
+    msg_id = kernel.execute_cell_input(code, allow_stdin=False)
+    kernel.await_reply(msg_id, timeout=timeout)
+    outputs, raised = [], None
+    while True:
+        try:
+            msg = kernel.get_message("iopub", timeout=5)
+        except Empty:
+            break
+        if msg.get("parent_header", {}).get("msg_id") != msg_id:
+            continue
+        kind, content = msg["msg_type"], msg["content"]
+        if kind == "status" and content.get("execution_state") == "idle":
+            break
+        if kind == "stream":
+            outputs.append({"output_type": "stream", "text": content["text"]})
+        elif kind in ("execute_result", "display_data"):
+            outputs.append({"output_type": kind, "data": content.get("data", {})})
+        elif kind == "error":
+            outputs.append({"output_type": "error", "ename": content["ename"], "evalue": content["evalue"]})
+            raised = "\n".join(content.get("traceback", []))
+    return outputs, raised
+
+
+def adopt_kernel_process(provisioner, process, cwd: str) -> None:
+    """Make ``process`` (with the :class:`subprocess.Popen` methods the provisioner uses) the
+    kernel of jupyter_client's ``LocalProvisioner`` ``provisioner``, as its own launch would."""
+    check_versions(("jupyter_client",))
+    provisioner.process = process
+    provisioner.pid = provisioner.pgid = process.pid
+    provisioner.cwd = cwd
+
+
+def script_identity(script) -> tuple:
+    """What tells two script entries of Sphinx's page context apart: file (None and "" alike:
+    an inline body), priority and attributes."""
+    return (script.filename or "", script.priority, tuple(sorted(script.attributes.items())))
+
+
+def script_file(script) -> str:
+    """The file name of a script entry of the page context ("" for an inline script)."""
+    return (script.filename or "").rsplit("/", 1)[-1]
+
+
+def script_attribute(script, name: str):
+    """An attribute of a script entry of the page context (such as its ``type``), or None."""
+    return script.attributes.get(name)
 
 
 def setup(app):

@@ -243,9 +243,8 @@ class ForkedKernelProvisioner(LocalProvisioner):
         plain = kwargs.get("stdin") or kwargs.get("stdout") or (stderr and not quiet)
         if not os.environ.get(SERVER) or not forkable(cmd) or plain or kwargs.get("independent"):
             return await super().launch_kernel(cmd, **kwargs)
-        from compat import check_versions
+        from compat import adopt_kernel_process
 
-        check_versions(("jupyter_client",))  # it sets LocalProvisioner's process, pid and pgid
         env = dict(kwargs.get("env") or os.environ)
         cwd = str(kwargs.get("cwd") or os.getcwd())
         request = {"argv": list(cmd), "env": env, "cwd": cwd, "quiet": quiet}
@@ -254,9 +253,7 @@ class ForkedKernelProvisioner(LocalProvisioner):
             stream = connection.makefile("rwb")
             stream.write(json.dumps(request).encode() + b"\n")
             stream.flush()
-            self.process = ForkedKernel(int(stream.readline()))
-        self.pid = self.pgid = self.process.pid
-        self.cwd = cwd
+            adopt_kernel_process(self, ForkedKernel(int(stream.readline())), cwd)
         return self.connection_info
 
 

@@ -93,16 +93,21 @@ def _print_animations(app, doctree, docname) -> None:
             continue
         ext, data, alt = found
         name = f"animation-{hashlib.sha1(data).hexdigest()[:12]}.{ext}"
-        (outdir / name).write_bytes(data)
-        image = nodes.image(uri=name, alt=alt, candidates={"*": name}, width="80%")
-        note = nodes.paragraph(
-            "",
-            "",
-            nodes.emphasis(text="Still frame of an animation, which plays in the HTML version of the book. "),
-            nodes.Text(alt),
-        )
-        container = nodes.container("", image, note, classes=["printed-animation"])
-        raw.replace_self(container)
+        _print_still(raw, outdir, name, data, alt, "an animation")
+
+
+def _print_still(raw, outdir: Path, name: str, data: bytes, alt: str, what: str) -> None:
+    """Replace ``raw`` by the still picture ``data`` (written as ``outdir/name``) and a
+    sentence: it is a still of ``what``, which plays in the HTML book, then ``alt``."""
+    (outdir / name).write_bytes(data)
+    image = nodes.image(uri=name, alt=alt, candidates={"*": name}, width="80%")
+    note = nodes.paragraph(
+        "",
+        "",
+        nodes.emphasis(text=f"Still frame of {what}, which plays in the HTML version of the book. "),
+        nodes.Text(alt),
+    )
+    raw.replace_self(nodes.container("", image, note, classes=["printed-animation"]))
 
 
 FLIP3D_MARKER = 'class="thandle-flip3d"'
@@ -116,17 +121,8 @@ FLIP3D_TEXT = (
 
 def _print_flip3d(app, raw) -> None:
     """The 3D view's still first frame and its description, in place of its HTML."""
-    still = Path(app.srcdir) / FLIP3D_STILL
-    name = "flip3d-still.png"
-    (Path(app.outdir) / name).write_bytes(still.read_bytes())
-    image = nodes.image(uri=name, alt=FLIP3D_TEXT, candidates={"*": name}, width="80%")
-    note = nodes.paragraph(
-        "",
-        "",
-        nodes.emphasis(text="Still frame of a 3D view, which plays in the HTML version of the book. "),
-        nodes.Text(FLIP3D_TEXT),
-    )
-    raw.replace_self(nodes.container("", image, note, classes=["printed-animation"]))
+    still = (Path(app.srcdir) / FLIP3D_STILL).read_bytes()
+    _print_still(raw, Path(app.outdir), "flip3d-still.png", still, FLIP3D_TEXT, "a 3D view")
 
 
 def _classic_math(app, config) -> None:

@@ -25,6 +25,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from execution_stamps import note_folder
+
 MARKER = 'class="thandle-static-explorer"'
 MODULE = "thandle-explorer.mjs"
 STYLE = "thandle-explorer.css"
@@ -65,10 +67,8 @@ DATA = "_build/explorer-data"
 
 
 def _note_data(app, docname: str, source: list[str]) -> None:
-    folder = Path(app.srcdir) / DATA
-    if "thandle-static-explorer" in source[0] and folder.is_dir():
-        for data in sorted(folder.iterdir()):
-            app.env.note_dependency(str(data.resolve()))
+    if "thandle-static-explorer" in source[0]:
+        note_folder(app, Path(app.srcdir) / DATA)
 
 
 def setup(app):

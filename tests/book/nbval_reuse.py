@@ -3,8 +3,8 @@
 Loaded by the repository's root ``conftest.py``. Under nbval (``--nbval-lax``) each
 chapter runs once in a kernel held by its ``IPyNbFile`` collector. nbval has no public
 API for code of ours to run in that kernel: this plugin reads its test items (``IPyNbCell``,
-the ``kernel`` of their parent), verified for the nbval version that ``tools/compat.py``
-guards (checked when the plugin loads). The plugin:
+the ``kernel`` of their parent) through the functions of ``tools/compat.py``, verified for the
+nbval version it guards (checked when the plugin loads). The plugin:
 
 0. starts the chapters' kernels from a fork server (``tools/kernel_forkserver.py``), as the
    book's build does; ``THANDLE_FRESH_KERNELS=1`` starts them from nothing;
@@ -43,7 +43,6 @@ import sys
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
-from queue import Empty
 
 import pytest
 
@@ -51,6 +50,13 @@ ROOT = Path(__file__).resolve().parents[2]
 TOOLS = ROOT / "tools"
 sys.path.insert(0, str(TOOLS))
 
+from compat import (  # noqa: E402
+    is_nbval_cell,
+    nbval_cell,
+    nbval_notebook,
+    nbval_outputs,
+    run_in_nbval_kernel,
+)
 from execute_chapters import BUILD, log_execution  # noqa: E402
 
 OUTPUTS = BUILD / "nbval-outputs"
@@ -116,10 +122,6 @@ _FRESH: dict = {}
 _LAST_CELL: dict = {}
 
 
-def _is_nbval_cell(item) -> bool:
-    return type(item).__name__ == "IPyNbCell" and hasattr(item.parent, "kernel")
-
-
 def _chapter(file_node) -> str:
     path = Path(str(file_node.fspath)).resolve()
     try:
@@ -165,36 +167,11 @@ class ProbeItem(pytest.Item):
         self.probe = probe
 
     def runtest(self) -> None:
-        kernel = self.parent.kernel
-        if kernel is None or not kernel.is_alive():
-            raise RuntimeError(f"kernel of {_chapter(self.parent)} is not running")
-        outputs = []
-        if not self.probe.code.strip():
-            self._check(outputs)
-            return
-        msg_id = kernel.execute_cell_input(self.probe.code, allow_stdin=False)
-        kernel.await_reply(msg_id, timeout=self.probe.timeout)
-        raised = None
-        while True:
-            try:
-                msg = kernel.get_message("iopub", timeout=5)
-            except Empty:
-                break
-            if msg.get("parent_header", {}).get("msg_id") != msg_id:
-                continue
-            kind, content = msg["msg_type"], msg["content"]
-            if kind == "status" and content.get("execution_state") == "idle":
-                break
-            if kind == "stream":
-                outputs.append({"output_type": "stream", "text": content["text"]})
-            elif kind in ("execute_result", "display_data"):
-                outputs.append({"output_type": kind, "data": content.get("data", {})})
-            elif kind == "error":
-                outputs.append(
-                    {"output_type": "error", "ename": content["ename"], "evalue": content["evalue"]}
-                )
-                raised = "\n".join(content.get("traceback", []))
-        if raised is not None:  # raised once the kernel is idle, its messages all read
+        try:
+            outputs, raised = run_in_nbval_kernel(self.parent, self.probe.code, self.probe.timeout)
+        except RuntimeError as stopped:
+            raise RuntimeError(f"kernel of {_chapter(self.parent)} is not running") from stopped
+        if raised is not None:
             raise AssertionError(f"probe {self.probe.name} raised in the kernel:\n{raised}")
         self._check(outputs)
 
@@ -212,18 +189,18 @@ def pytest_collection_modifyitems(session, config, items) -> None:
     """Mark each notebook's last cell and put its probes after their cells."""
     by_file: dict = {}
     for item in items:
-        if _is_nbval_cell(item):
+        if is_nbval_cell(item):
             by_file.setdefault(item.parent, []).append(item)
     after: dict = {}  # nbval cell item -> probe items to run right after it
     for parent, cells in by_file.items():
         _LAST_CELL[parent] = cells[-1]
-        notebook = getattr(parent, "nb", None)
+        notebook = nbval_notebook(parent)
         probes = [
             p
             for group in config.hook.pytest_nbval_probes(path=Path(str(parent.fspath)), notebook=notebook)
             for p in (group or [])
         ]
-        index_of = {_cell_index(notebook, c.cell): c for c in cells}
+        index_of = {_cell_index(notebook, nbval_cell(c)): c for c in cells}
         for probe in probes:
             anchor = index_of.get(probe.after_cell, cells[-1]) if probe.after_cell is not None else cells[-1]
             after.setdefault(anchor, []).append(
@@ -238,7 +215,7 @@ def pytest_collection_modifyitems(session, config, items) -> None:
 
 @pytest.hookimpl(hookwrapper=True)
 def pytest_runtest_call(item):
-    if not _is_nbval_cell(item):
+    if not is_nbval_cell(item):
         yield
         return
     parent = item.parent
@@ -246,12 +223,13 @@ def pytest_runtest_call(item):
         _FRESH[parent] = {"chapter": _chapter(parent), "cells": []}
         log_execution(_chapter(parent), "nbval")
     yield
-    text, error = _text_of(item.test_outputs)
+    text, error = _text_of(nbval_outputs(item))
+    cell = nbval_cell(item)
     _FRESH[parent]["cells"].append(
         {
-            "index": _cell_index(parent.nb, item.cell),
-            "id": item.cell.get("id", ""),
-            "tags": list(item.cell.get("metadata", {}).get("tags", [])),
+            "index": _cell_index(nbval_notebook(parent), cell),
+            "id": cell.get("id", ""),
+            "tags": list(cell.get("metadata", {}).get("tags", [])),
             "text": text,
             "error": error,
         }
