@@ -50,28 +50,22 @@ Examples
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
-from functools import lru_cache
 
 import numpy as np
 
-from ._kernels.bodies import moments_from_ratios
-from ._kernels.euler import polhode_period, torque_free_exact
-from ._kernels.flip import flip_interval_estimate, perturbed_spin
-from ._kernels.polhode import fixed_points, polhode_family, separatrices
-from ._kernels.stability import axis_stability, intermediate_axis_map
-from ._moments import EQUAL_MOMENTS_RTOL
+from ._kernels import explorer_model as kernel
+from ._kernels.explorer_model import BodyViews, ExplorerViews, MotionViews
 from ._validation import body_axis, fraction, nonzero_number, positive_number
-from .book import STEEL_DENSITY
 
-# BodyViews, MotionViews and ExplorerViews are the return types; they are built by
-# the functions below, not by callers, so they are not part of __all__.
+# BodyViews, MotionViews and ExplorerViews are the return types (built in
+# thandle._kernels.explorer_model, not by callers), so they are not part of __all__.
 __all__ = [
     "SLIDERS",
     "body_views",
     "motion_views",
     "explorer_views",
     "summary_lines",
+    "model_constants",
 ]
 
 #: Slider ranges of the explorer: (min, max, step, initial value). a and b span the
@@ -85,166 +79,7 @@ SLIDERS = {
 
 #: Two moments closer than this, relative to the largest, count as equal (as in
 #: :func:`thandle.stability.intermediate_axis_map`, so the marker and the map agree).
-RTOL = EQUAL_MOMENTS_RTOL
-
-_DENSITY = STEEL_DENSITY  # kg/m^3: the explorer's handle is of steel
-_MATERIAL = "steel"
-_CM = 0.01  # m per cm: the radius slider is in centimetres
-_SPIN = 1.0  # rad/s: Euler's equations are homogeneous, so time simply scales as 1/spin
-_PER_REGIME = 3
-_CURVE_POINTS = 120
-_TIME_POINTS = 500
-_WINDOW = 2.8  # omega(t) is shown over this many flip intervals (or wobble periods): three flips
-_MAX_WINDOW = 1e6
-_NEAR = 0.01  # two moments closer than this (relative) are pointed out as nearly equal
-
-
-def _frozen(array: np.ndarray) -> np.ndarray:
-    array = np.ascontiguousarray(array, dtype=float)
-    array.flags.writeable = False
-    return array
-
-
-@dataclass(frozen=True)
-class BodyViews:
-    """Everything the explorer shows that depends on the body alone.
-
-    Attributes
-    ----------
-    a, b, R : float
-        H1 / R, H2 / R and the radius R (cm).
-    mass : float
-        Mass of the steel handle (kg).
-    moments : ndarray, shape (3,)
-        Principal moments I1, I2, I3 about the centre of mass (kg m^2).
-    intermediate : int or None
-        The axis of the middle moment; None when two moments are equal.
-    equal_pair : tuple of int or None
-        The two axes with equal moments when ``intermediate`` is None.
-    family : ndarray, shape (m, 2, n, 3)
-        Polhodes of :math:`\\mathbf J/\\sqrt{2T}` on the unit-energy ellipsoid.
-    family_axes : tuple of int
-        For each polhode, the axis it encircles.
-    separatrices : ndarray, shape (2, n, 3)
-        The two separatrices in the same coordinates.
-    fixed_points : ndarray, shape (3, 2, 3)
-        :math:`\\pm\\sqrt{I_k}\\,\\mathbf e_k`, the fixed points.
-    """
-
-    a: float
-    b: float
-    R: float
-    mass: float
-    moments: np.ndarray
-    intermediate: int | None
-    equal_pair: tuple[int, int] | None
-    family: np.ndarray
-    family_axes: tuple[int, ...]
-    separatrices: np.ndarray
-    fixed_points: np.ndarray
-
-
-@dataclass(frozen=True)
-class MotionViews:
-    """The motion started by the chosen spin, for the omega(t) and trajectory views.
-
-    Attributes
-    ----------
-    axis : int
-        The axis spun about.
-    toward : int
-        The axis the spin is tipped towards.
-    epsilon, spin : float
-        The tip (dimensionless) and the spin rate (rad/s).
-    kind : str
-        ``"unstable"`` (the intermediate axis: it flips), ``"stable"`` (it
-        wobbles) or ``"degenerate"`` (the spun axis has the same moment as another).
-    omega0 : ndarray, shape (3,)
-        Initial body-frame angular velocity (rad/s).
-    period : float
-        Period of omega(t) (s), :func:`thandle.euler.polhode_period`; may be inf.
-    flip_interval : float or None
-        Exact time between flips (s), half the period; None unless ``kind == "unstable"``.
-    predicted_interval : float or None
-        Small-epsilon prediction :math:`(2/\\lambda)\\ln(C/\\varepsilon)` (s),
-        :func:`thandle.flip.flip_interval_estimate`; None unless unstable.
-    growth_rate : float
-        Linear growth rate (unstable) or wobble frequency (stable) of the
-        perturbation (1/s); 0 when degenerate.
-    flip_times : ndarray
-        The flips inside the time window (s).
-    t : ndarray, shape (n,)
-        Times of the omega(t) view (s).
-    omega : ndarray, shape (n, 3)
-        Exact body-frame omega at those times (rad/s).
-    trajectory : ndarray, shape (n, 3)
-        :math:`\\mathbf J(t)/\\sqrt{2T}` at those times: the current polhode.
-    """
-
-    axis: int
-    toward: int
-    epsilon: float
-    spin: float
-    kind: str
-    omega0: np.ndarray
-    period: float
-    flip_interval: float | None
-    predicted_interval: float | None
-    growth_rate: float
-    flip_times: np.ndarray
-    t: np.ndarray
-    omega: np.ndarray
-    trajectory: np.ndarray
-
-
-@dataclass(frozen=True)
-class ExplorerViews:
-    """The data of every view of the explorer: the body and the motion."""
-
-    body: BodyViews
-    motion: MotionViews
-
-
-@lru_cache(maxsize=512)
-def _body_views(a: float, b: float, R: float) -> BodyViews:
-    r = R * _CM  # m
-    # moments_from_ratios is in units of pi mu R^5 / 12; products, not powers, so that the
-    # JavaScript port (explorer/thandle-explorer-model.mjs) rounds the same way
-    scale = _DENSITY * math.pi * (r * r * r * r * r) / 12
-    ratios = np.asarray(a, dtype=float), np.asarray(b, dtype=float)  # as thandle.bodies passes them
-    moments = moments_from_ratios(*ratios) * scale
-    mass = _DENSITY * math.pi * (r * r * r) * (a + b)  # mu pi R^2 (H1 + H2)
-    code = int(intermediate_axis_map(*ratios, rtol=RTOL))
-    equal_pair = None
-    if code == 0:
-        order = np.argsort(moments)
-        gaps = np.diff(moments[order])
-        low = int(np.argmin(gaps))
-        equal_pair = tuple(sorted((int(order[low]) + 1, int(order[low + 1]) + 1)))
-    # Energy T = 1/2: the ellipsoid sum J_k^2 / I_k = 1, i.e. coordinates J / sqrt(2T).
-    J_values, family = polhode_family(moments, 0.5, _PER_REGIME, _CURVE_POINTS)
-    ordered = np.sort(moments)
-    family_axes = tuple(
-        int(np.argmax(moments)) + 1 if value**2 > ordered[1] else int(np.argmin(moments)) + 1
-        for value in J_values
-    )
-    if ordered[2] - ordered[0] > RTOL * ordered[2]:
-        seps = separatrices(moments, 0.5, _CURVE_POINTS)
-    else:  # pragma: no cover - a T-handle never has three equal moments
-        seps = np.empty((0, _CURVE_POINTS, 3))
-    return BodyViews(
-        a=a,
-        b=b,
-        R=R,
-        mass=mass,
-        moments=_frozen(moments),
-        intermediate=code or None,
-        equal_pair=equal_pair,
-        family=_frozen(family),
-        family_axes=family_axes,
-        separatrices=_frozen(seps),
-        fixed_points=_frozen(fixed_points(moments, 0.5)),
-    )
+RTOL = kernel.RTOL
 
 
 def body_views(a, b, R=1.0) -> BodyViews:
@@ -270,10 +105,10 @@ def body_views(a, b, R=1.0) -> BodyViews:
     >>> body_views(3, 3**0.5).equal_pair    # b = sqrt(3): I1 = I2
     (1, 2)
     """
-    return _body_views(positive_number("a", a), positive_number("b", b), positive_number("R", R))
+    return kernel.body_views(positive_number("a", a), positive_number("b", b), positive_number("R", R))
 
 
-def motion_views(body, axis=2, epsilon=0.01, spin=_SPIN) -> MotionViews:
+def motion_views(body, axis=2, epsilon=0.01, spin=kernel.SPIN) -> MotionViews:
     """The motion after spinning ``body`` about ``axis`` with a tip ``epsilon``.
 
     Parameters
@@ -299,7 +134,7 @@ def motion_views(body, axis=2, epsilon=0.01, spin=_SPIN) -> MotionViews:
     """
     if not isinstance(body, BodyViews):
         raise TypeError(f"body must be a BodyViews from body_views(), got {body!r}")
-    return _motion_views(body, *_check_spin(axis, epsilon, spin))
+    return kernel.motion_views(body, *_check_spin(axis, epsilon, spin))
 
 
 def _check_spin(axis, epsilon, spin) -> tuple[int, float, float]:
@@ -307,53 +142,8 @@ def _check_spin(axis, epsilon, spin) -> tuple[int, float, float]:
     return body_axis("axis", axis), fraction("epsilon", epsilon), nonzero_number("spin", spin)
 
 
-def _motion_views(body: BodyViews, k: int, eps: float, spin: float) -> MotionViews:
-    """:func:`motion_views` on checked arguments."""
-    moments = np.asarray(body.moments)
-    others = [j for j in (1, 2, 3) if j != k]
-    toward = max(others, key=lambda j: moments[j - 1])
-    omega0 = perturbed_spin(k, toward, spin, eps)  # the same tip for every axis spun about
-    kind, rate, _ = axis_stability(moments, k, spin, RTOL)
-    period = polhode_period(moments, omega0)
-    flip_interval = predicted = None
-    if kind == "unstable":
-        flip_interval = 0.5 * period
-        predicted = flip_interval_estimate(moments, k, toward, spin, eps)
-        window = _WINDOW * flip_interval
-    elif math.isfinite(period):
-        window = _WINDOW * period
-    else:  # steady spin: omega never moves
-        window = 20.0 * 2 * math.pi / abs(spin)
-    window = min(window, _MAX_WINDOW / abs(spin))
-    t = np.linspace(0.0, window, _TIME_POINTS)
-    omega = torque_free_exact(moments, omega0, t)
-    J = moments * omega
-    trajectory = J / np.sqrt(np.sum(J[0] * omega[0]))  # J / sqrt(2T)
-    if flip_interval is not None:
-        flips = (np.arange(int(window / flip_interval + 0.5)) + 0.5) * flip_interval
-        flips = flips[flips <= window]
-    else:
-        flips = np.empty(0)
-    return MotionViews(
-        axis=k,
-        toward=toward,
-        epsilon=eps,
-        spin=spin,
-        kind=kind,
-        omega0=_frozen(omega0),
-        period=float(period),
-        flip_interval=flip_interval,
-        predicted_interval=predicted,
-        growth_rate=rate,
-        flip_times=_frozen(flips),
-        t=_frozen(t),
-        omega=_frozen(omega),
-        trajectory=_frozen(trajectory),
-    )
-
-
 def explorer_views(
-    a=SLIDERS["a"][3], b=SLIDERS["b"][3], R=SLIDERS["R"][3], axis=2, epsilon=0.01, spin=_SPIN
+    a=SLIDERS["a"][3], b=SLIDERS["b"][3], R=SLIDERS["R"][3], axis=2, epsilon=0.01, spin=kernel.SPIN
 ) -> ExplorerViews:
     """The data of every view of the explorer, from the slider values.
 
@@ -384,13 +174,46 @@ def explorer_views(
     are far apart.
     """
     a, b, R = positive_number("a", a), positive_number("b", b), positive_number("R", R)
-    return _explorer_views(a, b, R, *_check_spin(axis, epsilon, spin))
+    return kernel.explorer_views(a, b, R, *_check_spin(axis, epsilon, spin))
 
 
-def _explorer_views(a: float, b: float, R: float, k: int, eps: float, spin: float) -> ExplorerViews:
-    """:func:`explorer_views` on checked arguments."""
-    body = _body_views(a, b, R)
-    return ExplorerViews(body, _motion_views(body, k, eps, spin))
+def model_constants() -> dict:
+    """The constants of the model that another implementation of it must share.
+
+    The book's static explorer computes the same views in the page, in JavaScript
+    (``explorer/thandle-explorer-model.mjs``); the build writes this dictionary into its
+    data file, so that no constant is typed in twice.
+
+    Returns
+    -------
+    dict
+        ``sliders`` (:data:`SLIDERS`, as lists), ``rtol`` (:data:`RTOL`), ``material`` and
+        ``density`` (kg/m^3) of the handle, ``length_unit`` (m per unit of the R slider),
+        ``spin`` (rad/s), ``per_regime`` (polhodes drawn per regime), ``curve_points``
+        (points per polhode), ``time_points`` (samples of omega(t)), ``window`` (flip
+        intervals or wobble periods shown), ``max_window`` (rad: the longest window times
+        the spin) and ``near`` (the relative gap of two moments called nearly equal).
+
+    Examples
+    --------
+    >>> constants = model_constants()
+    >>> constants["material"], constants["length_unit"], constants["spin"]
+    ('steel', 0.01, 1.0)
+    """
+    return {
+        "sliders": {name: list(values) for name, values in SLIDERS.items()},
+        "rtol": RTOL,
+        "material": kernel.MATERIAL,
+        "density": kernel.DENSITY,
+        "length_unit": kernel.CM,
+        "spin": kernel.SPIN,
+        "per_regime": kernel.PER_REGIME,
+        "curve_points": kernel.CURVE_POINTS,
+        "time_points": kernel.TIME_POINTS,
+        "window": kernel.WINDOW,
+        "max_window": kernel.MAX_WINDOW,
+        "near": kernel.NEAR,
+    }
 
 
 def _time(seconds: float) -> str:
@@ -437,7 +260,7 @@ def summary_lines(views) -> list[str]:
     body, motion = views.body, views.motion
     I1, I2, I3 = body.moments
     lines = [
-        f"Handle: {_MATERIAL}, R1 = R2 = {body.R:.3g} cm, H1 = {body.a * body.R:.3g} cm, "
+        f"Handle: {kernel.MATERIAL}, R1 = R2 = {body.R:.3g} cm, H1 = {body.a * body.R:.3g} cm, "
         f"H2 = {body.b * body.R:.3g} cm (a = {body.a:.3g}, b = {body.b:.3g}), mass {1000 * body.mass:.4g} g",
         f"Moments: I1 = {I1:.4g}, I2 = {I2:.4g}, I3 = {I3:.4g} kg m^2",
     ]
@@ -455,7 +278,7 @@ def summary_lines(views) -> list[str]:
         ordered = np.asarray(body.moments)[order]
         gaps = np.diff(ordered) / ordered[1:]
         close = int(np.argmin(gaps))
-        if gaps[close] < _NEAR:
+        if gaps[close] < kernel.NEAR:
             i, j = sorted((int(order[close]) + 1, int(order[close + 1]) + 1))
             lines.append(
                 f"Near a boundary of the map: I{i} and I{j} differ by only {100 * gaps[close]:.2g} %, "

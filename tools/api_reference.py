@@ -71,18 +71,24 @@ def home(module_name: str, name: str) -> str:
 def other_names(module_name: str) -> list[str]:
     """Names a reader meets without importing them: result classes and constants.
 
-    Classes defined in the module and upper-case constants assigned at its top level,
-    that are neither private nor in ``__all__`` (for example the record a public
-    function returns). They are documented too, so that references resolve.
+    Classes of the module (``__module__`` is its name: also a record that its kernel in
+    ``thandle._kernels`` builds and gives the module's name) and upper-case constants
+    assigned at its top level, that are neither private nor in ``__all__`` (for example the
+    record a public function returns). They are documented too, so that references resolve.
     """
     module = importlib.import_module(module_name)
     listed = set(public_names(module_name))
-    found = []
+    found = [
+        name
+        for name, obj in vars(module).items()
+        if inspect.isclass(obj)
+        and obj.__module__ == module_name
+        and name not in listed
+        and not name.startswith("_")
+    ]
     source = Path(inspect.getsourcefile(module)).read_text()
     for node in ast.parse(source).body:
-        if isinstance(node, ast.ClassDef):
-            names = [node.name]
-        elif isinstance(node, ast.Assign):
+        if isinstance(node, ast.Assign):
             names = [t.id for t in node.targets if isinstance(t, ast.Name) and t.id.isupper()]
         elif (
             isinstance(node, ast.AnnAssign) and isinstance(node.target, ast.Name) and node.target.id.isupper()

@@ -91,8 +91,16 @@ def record(modules: Iterable[str], root: Path = ROOT) -> dict:
 
 
 def is_current(recorded: dict | None, root: Path = ROOT) -> bool:
-    """True when the recorded dependencies of a chapter hash as they did when it ran."""
-    return bool(recorded) and dependency_hash(recorded["modules"], root) == recorded["hash"]
+    """True when the recorded dependencies of a chapter hash as they did when it ran.
+
+    Never for a record without a hash: one of its modules had no source file here when the
+    chapter ran (the kernel imported it from elsewhere), so nothing can tell a change.
+    """
+    return (
+        bool(recorded)
+        and recorded["hash"] is not None
+        and dependency_hash(recorded["modules"], root) == recorded["hash"]
+    )
 
 
 def toc_notebooks(root: Path = ROOT) -> list[Path]:

@@ -211,7 +211,7 @@ def main(argv: list[str] | None = None) -> int:
             server.close()
 
 
-def _stale(chapters, old, cache, force) -> list[Path]:
+def _stale(chapters, records, cache, force) -> list[Path]:
     import nbformat
 
     stale = []
@@ -221,8 +221,8 @@ def _stale(chapters, old, cache, force) -> list[Path]:
             cached = cache.match_cache_notebook(nbformat.read(str(path), as_version=4))
         except KeyError:
             cached = None
-        if cached is not None and (force or not is_current(old.get(chapter))):
-            why = "forced" if force else ("dependencies changed" if chapter in old else "no record")
+        if cached is not None and (force or not is_current(records.get(chapter))):
+            why = "forced" if force else ("dependencies changed" if chapter in records else "no record")
             print(f"execute_chapters: dropping the cached {chapter} ({why})")
             cache.remove_cache(cached.pk)
             cached = None
@@ -234,14 +234,18 @@ def _stale(chapters, old, cache, force) -> list[Path]:
 def _fill(args, config: dict, server) -> int:
     """Execute and cache the stale chapters of ``args``."""
     chapters = [Path(c).resolve() for c in args.chapters] or toc_notebooks()
-    old = json.loads(DEPS_FILE.read_text()) if DEPS_FILE.is_file() else {}
+    records = json.loads(DEPS_FILE.read_text()) if DEPS_FILE.is_file() else {}
     # (records of chapters that are gone, and of an older format, are dropped)
-    old = {c: r for c, r in old.items() if isinstance(r, dict) and "data" in r and (ROOT / c).is_file()}
+    records = {
+        chapter: r
+        for chapter, r in records.items()
+        if isinstance(r, dict) and "data" in r and (ROOT / chapter).is_file()
+    }
     from jupyter_cache import get_cache
     from jupyter_cache.base import CacheBundleIn
 
     cache = get_cache(str(config["cache"]))
-    stale = _stale(chapters, old, cache, args.force)
+    stale = _stale(chapters, records, cache, args.force)
     print(
         f"execute_chapters: {len(chapters) - len(stale)} chapters cached,"
         f" {len(stale)} to execute, {args.jobs} at a time"
@@ -275,8 +279,8 @@ def _fill(args, config: dict, server) -> int:
             cache.cache_notebook_bundle(bundle, check_validity=False, overwrite=True)
             stamp = stamp_path(chapter)
             stamp.parent.mkdir(parents=True, exist_ok=True)
-            old[chapter] = record(outcome["modules"])
-            stamp.write_text(f"{dt.datetime.now(dt.UTC).isoformat()} {old[chapter]['hash']}\n")
+            records[chapter] = record(outcome["modules"])
+            stamp.write_text(f"{dt.datetime.now(dt.UTC).isoformat()} {records[chapter]['hash']}\n")
             times[chapter] = {k: outcome.get(k) for k in ("cells", "kernel_start_s", "first_cell_s")}
             times[chapter]["total_s"] = outcome["seconds"]
             print(f"execute_chapters: {chapter:42s} {outcome['seconds']:6.1f} s", flush=True)
@@ -287,9 +291,9 @@ def _fill(args, config: dict, server) -> int:
         TIMES_FILE.write_text(json.dumps(times, indent=1))
     # A failed chapter keeps no record, so it runs again next time.
     for chapter in failures:
-        old.pop(chapter, None)
+        records.pop(chapter, None)
     DEPS_FILE.parent.mkdir(parents=True, exist_ok=True)
-    DEPS_FILE.write_text(json.dumps(old, indent=1, sort_keys=True))
+    DEPS_FILE.write_text(json.dumps(records, indent=1, sort_keys=True))
     if failures:
         print(f"execute_chapters: {len(failures)} chapter(s) failed: {', '.join(failures)}", file=sys.stderr)
         return 1

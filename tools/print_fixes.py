@@ -36,6 +36,8 @@ from pathlib import Path
 from docutils import nodes
 from sphinx.util import logging
 
+from thandle.explorer_model import SLIDERS
+
 logger = logging.getLogger(__name__)
 
 PDF_NAME = "thandle-book.pdf"
@@ -113,9 +115,10 @@ def _print_still(raw, outdir: Path, name: str, data: bytes, alt: str, what: str)
 FLIP3D_MARKER = 'class="thandle-flip3d"'
 FLIP3D_STILL = Path("_build") / "explorer-data" / "thandle-flip3d-still.png"
 FLIP3D_TEXT = (
-    "The book's T-handle (a = 3, b = 4) at t = 0, spun about its crossbar x2, which starts out along the "
-    "fixed angular momentum J (black arrow, up). In the HTML version of the book this is a 3D view that "
-    "plays the motion from the exact solution: the crossbar turns over, end over end, again and again."
+    f"The book's T-handle (a = {SLIDERS['a'][3]:g}, b = {SLIDERS['b'][3]:g}) at t = 0, spun about its "
+    "crossbar x2, which starts out along the fixed angular momentum J (black arrow, up). In the HTML "
+    "version of the book this is a 3D view that plays the motion from the exact solution: the crossbar "
+    "turns over, end over end, again and again."
 )
 
 

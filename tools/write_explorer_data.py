@@ -4,10 +4,10 @@ The no-kernel explorer of the explorer chapter (explorer/thandle-explorer-*.mjs)
 its views in the page, from the formulas of thandle. What it must not type in by hand
 comes from here, computed by the package when the book is built:
 
-- ``thandle-explorer-data.mjs``: the slider ranges, the material, its density and the unit
-  of the radius slider, the tolerance for equal moments and the other constants of
-  :mod:`thandle.explorer_model`, the book's axis colours, and
-  where the region map's axes sit in its image;
+- ``thandle-explorer-data.mjs``: :func:`thandle.explorer_model.model_constants` (the slider
+  ranges, the material, its density, the unit of the radius slider, the tolerance for
+  equal moments ...), the book's axis colours, and where the region map's axes sit in
+  its image;
 - ``thandle-explorer-map.png``: the (a, b) region map without a marker, rendered by
   :func:`thandle.plotting.explorer.region_background` (the live explorer's own map);
 - ``thandle-explorer-classic.js``: the same three modules joined into one classic script,
@@ -50,30 +50,12 @@ MAP_DPI = 80
 MAP_PIXELS = 200
 
 
-def config() -> dict:
-    """The constants of thandle.explorer_model that the JavaScript model needs."""
-    return {
-        "sliders": {name: list(values) for name, values in explorer_model.SLIDERS.items()},
-        "rtol": explorer_model.RTOL,
-        "material": explorer_model._MATERIAL,
-        "density": explorer_model._DENSITY,
-        "length_unit": explorer_model._CM,
-        "spin": explorer_model._SPIN,
-        "per_regime": explorer_model._PER_REGIME,
-        "curve_points": explorer_model._CURVE_POINTS,
-        "time_points": explorer_model._TIME_POINTS,
-        "window": explorer_model._WINDOW,
-        "max_window": explorer_model._MAX_WINDOW,
-        "near": explorer_model._NEAR,
-    }
-
-
 def page_data(image_size: tuple[int, int], bounds: tuple[float, ...]) -> dict:
-    """config() plus what the page draws with: colours and the map's axes in its image."""
+    """The model's constants plus what the page draws with: colours and the map's axes in its image."""
     width, height = image_size
     left, bottom, axes_width, axes_height = bounds
     return {
-        **config(),
+        **explorer_model.model_constants(),
         "colors": {"axes": {str(k): v for k, v in AXIS_COLORS.items()}, "palette": PALETTE},
         "map": {
             "image": MAP_FILE,
@@ -84,8 +66,8 @@ def page_data(image_size: tuple[int, int], bounds: tuple[float, ...]) -> dict:
             "x1": (left + axes_width) * width,
             "y0": (1.0 - bottom - axes_height) * height,
             "y1": (1.0 - bottom) * height,
-            "a_max": explorer_plots._A_MAX,
-            "b_max": explorer_plots._B_MAX,
+            "a_max": explorer_plots.A_MAX,
+            "b_max": explorer_plots.B_MAX,
         },
     }
 
@@ -112,14 +94,14 @@ def classic_script(data: dict, ui_file: str = "thandle-explorer.mjs") -> str:
 
 
 def still_picture() -> bytes:
-    """PNG of the book's handle (a = 3, b = 4) at t = 0, spun as the explorer starts it."""
+    """PNG of the explorer's starting handle (the book's) at t = 0, spun as the explorer starts it."""
     import base64
 
     from thandle import THandle
     from thandle.plotting.animation import animation_html, spin_funcanimation
 
-    views = explorer_model.explorer_views(3.0, 4.0)
-    handle = THandle.from_ratios(3.0, 4.0)
+    views = explorer_model.explorer_views()  # the sliders' starting values
+    handle = THandle.from_ratios(views.body.a, views.body.b)
     anim = spin_funcanimation(handle, views.motion.omega0, 2.0 * views.motion.flip_interval, frames=2, dpi=80)
     page = animation_html(anim, alt="The T-handle at t = 0.", frame_format="png")
     frame = re.search(r"data:image/png;base64,([A-Za-z0-9+/=\\\n]+)", page)

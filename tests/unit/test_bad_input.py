@@ -469,6 +469,7 @@ SPECS: dict[str, Spec] = {
         dict(views="object"),
         extra_bad=dict(views=[HANDLE]),
     ),
+    "thandle.explorer_model.model_constants": Spec(explorer_model.model_constants, {}, {}),
     # ------------------------------------------------------------------ thandle.flip
     "thandle.flip.middle_axis": Spec(
         flip.middle_axis,

@@ -78,6 +78,20 @@ def test_a_chapter_whose_module_is_gone_is_stale(root):
     assert not chapter_deps.is_current(None, root)
 
 
+def test_a_chapter_that_ran_with_a_module_from_elsewhere_is_never_current(root):
+    """A kernel that imported a module with no source file under the root (from another
+    checkout, say) leaves a record without a hash: it must not pass as current, now or
+    after an edit of a data file."""
+    recorded = chapter_deps.record(["pkg.errata.data", "pkg.elsewhere"], root)
+    assert recorded["hash"] is None and recorded["data"] == [
+        "pkg/errata/slips.toml",
+        "pkg/errata/tables/more.csv",
+    ]
+    assert not chapter_deps.is_current(recorded, root)
+    (root / "pkg" / "errata" / "slips.toml").write_text("[b]\n")
+    assert not chapter_deps.is_current(recorded, root)
+
+
 def test_the_probe_names_what_the_kernel_imported_through_other_modules():
     code = f"import thandle.errata\n{chapter_deps.PROBE}"
     done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True, cwd=ROOT)

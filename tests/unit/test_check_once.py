@@ -14,6 +14,7 @@ import pytest
 
 import thandle._validation as validation
 from thandle import euler, explorer_model
+from thandle._kernels import explorer_model as explorer_kernel
 
 CHECKS = {
     name: function
@@ -57,7 +58,7 @@ def test_the_checks_are_counted(checks):
 
 
 def test_explorer_views_checks_each_argument_once(checks):
-    explorer_model._body_views.cache_clear()  # the body's views are cached: compute them again
+    explorer_kernel.body_views.cache_clear()  # the body's views are cached: compute them again
     views = explorer_model.explorer_views(a=2.7, b=4.1, R=1.3, axis=2, epsilon=0.02, spin=1.5)
     assert views.motion.kind == "unstable"
     assert checks == [

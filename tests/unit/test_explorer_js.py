@@ -20,7 +20,7 @@ from scipy.special import ellipj, ellipkinc, ellipkm1, elliprc, elliprf, elliprj
 
 from thandle.book import STEEL_DENSITY
 from thandle.euler import polhode_period, torque_free_exact
-from thandle.explorer_model import SLIDERS, explorer_views, summary_lines
+from thandle.explorer_model import SLIDERS, explorer_views, model_constants, summary_lines
 from thandle.poinsot import orientation_exact
 from thandle.polhode import polhode, separatrices
 
@@ -35,6 +35,11 @@ def _load_tool():
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
     return module
+
+
+def _written_data() -> dict:
+    """What tools/write_explorer_data.py writes into the page's data file (for a 200 x 100 map)."""
+    return _load_tool().page_data((200, 100), (0.1, 0.1, 0.8, 0.8))
 
 
 def _number(x):
@@ -243,7 +248,7 @@ def write_fixtures(folder: Path, count: int = 60, seed: int = 16) -> Path:
     """Write everything the JS tests compare with into ``folder``; returns the file."""
     rng = np.random.default_rng(seed)
     fixtures = {
-        "config": _load_tool().config(),
+        "config": model_constants(),
         "explorer": [_explorer_case(p) for p in SPECIAL + _random_params(rng, count)],
         "motion": _motion_cases(rng),
         "elliptic": _elliptic_cases(),
@@ -309,11 +314,11 @@ def test_node_runner_fails_on_wrong_fixtures(tmp_path):
 
 @pytest.mark.parametrize("name", ["a", "b", "R", "log10_epsilon"])
 def test_written_config_holds_the_package_slider_ranges(name):
-    assert _load_tool().config()["sliders"][name] == list(SLIDERS[name])
+    assert _written_data()["sliders"][name] == list(SLIDERS[name])
 
 
 def test_written_config_holds_the_steel_and_the_centimetre():
-    config = _load_tool().config()
+    config = _written_data()
     assert config["material"] == "steel" and config["density"] == STEEL_DENSITY
     assert config["length_unit"] == 0.01  # m per unit of the R slider: centimetres
 

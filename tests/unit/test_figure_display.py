@@ -111,8 +111,8 @@ def _map_point(background, bounds, a, b) -> np.ndarray:
     """(column, row) of the map point (a, b) in the background image's own pixels."""
     height, width = background.shape[:2]
     left, bottom, w, h = bounds
-    column = (left + w * a / views_plot._A_MAX) * width - 0.5
-    row = height - (bottom + h * b / views_plot._B_MAX) * height - 0.5
+    column = (left + w * a / views_plot.A_MAX) * width - 0.5
+    row = height - (bottom + h * b / views_plot.B_MAX) * height - 0.5
     return np.array([column, row])
 
 

@@ -114,7 +114,10 @@ def test_only_plotting_and_widgets_import_graphics():
 def test_the_graph_sees_the_real_imports():
     """A check on the reader itself: known edges of the package are found."""
     graph = import_graph()
-    assert "thandle._kernels.euler" in graph["thandle.explorer_model"]  # `from ._kernels.euler import`
+    assert "thandle._kernels.euler" in graph["thandle._kernels.explorer_model"]  # `from .euler import`
+    assert (
+        "thandle._kernels.explorer_model" in graph["thandle.explorer_model"]
+    )  # `from ._kernels.explorer_model import`
     assert "thandle._kernels.flip" in graph["thandle.flip"]  # `from ._kernels import flip`
     assert "thandle.bodies" in graph["thandle.plotting.regions"]  # `from ..bodies import`
     assert "thandle.plotting.explorer" in graph["thandle.widgets"]

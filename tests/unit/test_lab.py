@@ -346,23 +346,48 @@ def test_free_flights_finds_a_flight_with_drag_and_jitter_on_its_own_clock():
     assert found.shape == (1, 2) and np.all(np.abs(found - sim.flights) <= 0.02)
 
 
-def test_the_tool_writes_the_example_recording_reproducibly(tmp_path):
-    import importlib.util
-    from pathlib import Path
+def test_the_command_line_writes_the_example_recording_reproducibly(tmp_path):
+    from thandle.__main__ import main
 
-    tool = Path(__file__).resolve().parents[2] / "tools" / "simulate_phyphox.py"
-    spec = importlib.util.spec_from_file_location("simulate_phyphox", tool)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    first = module.main([str(tmp_path / "a.zip")])
-    second = module.main([str(tmp_path / "b.zip"), "--seed", "1"])
+    first = main(["simulate-phyphox", str(tmp_path / "a.zip")])
+    second = main(["simulate-phyphox", str(tmp_path / "b.zip"), "--seed", "1"])
     assert first.read_bytes() == second.read_bytes()
     back = read_phyphox(first)
     assert np.allclose(back.omega, example_tosses().recording.omega, rtol=1e-9, atol=1e-12)
-    csv = module.main(
-        [str(tmp_path / "c.csv"), "--layout", "csv", "--export", "CSV (Tabulator, decimal comma)"]
+    csv = main(
+        [
+            "simulate-phyphox",
+            str(tmp_path / "c.csv"),
+            "--layout",
+            "csv",
+            "--export",
+            "CSV (Tabulator, decimal comma)",
+        ]
     )
     assert "\t" in csv.read_text().splitlines()[0] and read_phyphox(csv).t.size == back.t.size
+
+
+def test_the_command_line_runs_as_python_m_thandle(tmp_path):
+    import subprocess
+    import sys
+
+    out = tmp_path / "toss.zip"
+    run = subprocess.run(
+        [sys.executable, "-m", "thandle", "simulate-phyphox", str(out), "--layout", "zip"],
+        capture_output=True,
+        text=True,
+        check=False,
+    )
+    assert run.returncode == 0, run.stderr
+    assert run.stderr == "" and f"written {out}" in run.stdout
+    assert read_phyphox(out).t.size == example_tosses().recording.t.size
+    refused = subprocess.run(
+        [sys.executable, "-m", "thandle", "simulate-phyphox", str(out), "--layout", "tar"],
+        capture_output=True,
+        text=True,
+        check=False,
+    )
+    assert refused.returncode == 2 and "invalid choice: 'tar'" in refused.stderr
 
 
 # ----------------------------------------------------------------------------- the widget

@@ -34,8 +34,9 @@ from functools import lru_cache
 import numpy as np
 from matplotlib.ticker import MaxNLocator
 
+from .._kernels import explorer_model as model_kernel
 from .._validation import count, positive_number, real_array
-from ..explorer_model import ExplorerViews, explorer_views
+from ..explorer_model import SLIDERS, ExplorerViews, explorer_views
 from .regions import intermediate_axis_figure
 from .style import AXIS_COLORS, PALETTE, new_figure
 
@@ -50,11 +51,15 @@ __all__ = [
     "draw_omega_view",
     "omega_figure",
     "sweep_animation",
+    "A_MAX",
+    "B_MAX",
 ]
 
 _GID = "thandle-explorer"  # artists drawn by this module carry this gid, so a redraw can remove them
-_A_MAX = 10.0
-_B_MAX = 10.0
+#: The region map's window, 0 < a <= A_MAX and 0 < b <= B_MAX: the ranges of the explorer's sliders.
+A_MAX = SLIDERS["a"][1]
+#: See :data:`A_MAX`.
+B_MAX = SLIDERS["b"][1]
 
 
 def _views(value) -> ExplorerViews:
@@ -177,7 +182,7 @@ def _mark(*artists):
 def _background(figsize: tuple[float, float], dpi: int, n: int):
     from matplotlib.backends.backend_agg import FigureCanvasAgg
 
-    fig = intermediate_axis_figure(a_max=_A_MAX, b_max=_B_MAX, n=n, figsize=figsize)
+    fig = intermediate_axis_figure(a_max=A_MAX, b_max=B_MAX, n=n, figsize=figsize)
     fig.set_dpi(dpi)
     ax = fig.axes[0]
     ax.set_title("intermediate axis over (a, b)", fontsize="small")
@@ -296,13 +301,13 @@ def _draw_region_marker(ax, views: ExplorerViews):
             zorder=6,
         )
     )
-    a_text = body.a + (0.3 if body.a < 0.7 * _A_MAX else -0.3)
+    a_text = body.a + (0.3 if body.a < 0.7 * A_MAX else -0.3)
     _mark(
         ax.annotate(
             f"a = {body.a:.3g}, b = {body.b:.3g}\n{label}",
             xy=(body.a, body.b),
-            xytext=(a_text, body.b + (0.4 if body.b < 0.85 * _B_MAX else -0.9)),
-            ha="left" if body.a < 0.7 * _A_MAX else "right",
+            xytext=(a_text, body.b + (0.4 if body.b < 0.85 * B_MAX else -0.9)),
+            ha="left" if body.a < 0.7 * A_MAX else "right",
             fontsize="small",
             bbox={"boxstyle": "round", "facecolor": "white", "alpha": 0.85},
             zorder=7,
@@ -345,7 +350,7 @@ def region_figure(views, figsize=(6.4, 4.2), dpi=72):
     size = tuple(figsize)
     image, bounds = _background(size, dpi, 200)
     fig = Figure(figsize=size, dpi=dpi)
-    ax = fig.add_axes(bounds, xlim=(0.0, _A_MAX), ylim=(0.0, _B_MAX))
+    ax = fig.add_axes(bounds, xlim=(0.0, A_MAX), ylim=(0.0, B_MAX))
     ax.set_axis_off()
     ax.patch.set_alpha(0.0)
     _show_background(fig, image)
@@ -632,11 +637,11 @@ def sweep_animation(b_values, a=3.0, axis=2, epsilon=0.01, figsize=(8.0, 3.6), d
     from matplotlib.figure import Figure
 
     b_values = real_array("b_values", b_values, shape=(None,))
-    if b_values.size < 2 or np.any(b_values <= 0) or np.any(b_values > _B_MAX):
-        raise ValueError(f"b_values must hold at least two values in (0, {_B_MAX:g}], got {b_values!r}")
+    if b_values.size < 2 or np.any(b_values <= 0) or np.any(b_values > B_MAX):
+        raise ValueError(f"b_values must hold at least two values in (0, {B_MAX:g}], got {b_values!r}")
     a = positive_number("a", a)
-    if a > _A_MAX:
-        raise ValueError(f"a must be at most {_A_MAX:g} (the map's window), got {a!r}")
+    if a > A_MAX:
+        raise ValueError(f"a must be at most {A_MAX:g} (the map's window), got {a!r}")
     first = explorer_views(a, float(b_values[0]), axis=axis, epsilon=epsilon)  # checks axis, epsilon
     size = tuple(figsize)
     fps = count("fps", fps)
@@ -647,7 +652,7 @@ def sweep_animation(b_values, a=3.0, axis=2, epsilon=0.01, figsize=(8.0, 3.6), d
     fig = Figure(figsize=size, dpi=dpi)
     scale_x, scale_y = _background_fraction(fig, image)
     overlay = fig.add_axes(
-        (left * scale_x, bottom * scale_y, w * scale_x, h * scale_y), xlim=(0.0, _A_MAX), ylim=(0.0, _B_MAX)
+        (left * scale_x, bottom * scale_y, w * scale_x, h * scale_y), xlim=(0.0, A_MAX), ylim=(0.0, B_MAX)
     )
     overlay.set_axis_off()
     overlay.patch.set_alpha(0.0)
@@ -659,7 +664,11 @@ def sweep_animation(b_values, a=3.0, axis=2, epsilon=0.01, figsize=(8.0, 3.6), d
 
     def draw(index):
         b = float(b_values[index])
-        views = first if index == 0 else explorer_views(a, b, R, motion.axis, motion.epsilon, motion.spin)
+        views = (
+            first
+            if index == 0
+            else model_kernel.explorer_views(a, b, R, motion.axis, motion.epsilon, motion.spin)
+        )
         _draw_region_marker(overlay, views)
         _draw_polhode_view(ax3d, views)
         return []
