@@ -35,7 +35,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 from timing import median_time  # noqa: E402
 
-from thandle import explorer_model  # noqa: E402
+from thandle._kernels import explorer_model as explorer_kernel  # noqa: E402
 from thandle.explorer_model import explorer_views  # noqa: E402
 
 TARGET_VIEWS_S = 5e-3
@@ -61,7 +61,7 @@ def run() -> dict:
     next_b = _cycling([4.0, 4.5, 5.0, 5.5, 6.0, 3.5])
 
     def views_new_body():
-        explorer_model._body_views.cache_clear()
+        explorer_kernel.body_views.cache_clear()
         explorer_views(3.0, next_b(), axis=2, epsilon=0.01)
 
     _both(results, "views: change b (body recomputed)", views_new_body)
@@ -76,7 +76,7 @@ def run() -> dict:
     b_values = _cycling([4.5, 5.0, 5.5, 6.0, 3.5, 4.0])
 
     def widget_b():
-        explorer_model._body_views.cache_clear()
+        explorer_kernel.body_views.cache_clear()
         ex.sliders["b"].value = b_values()
 
     _both(results, "widget: change b (recompute + redraw + encode)", widget_b)

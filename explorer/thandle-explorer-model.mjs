@@ -505,7 +505,7 @@ export function attitudeExact(moments, w0, times) {
 // the body: moments, intermediate axis, stability
 
 /** Principal moments (kg m^2) and mass (kg) of the explorer's handle of ratios a, b and
- *  radius R in the slider's unit (explorer_model._body_views: steel, R in cm). */
+ *  radius R in the slider's unit (thandle.explorer_model.body_views: steel, R in cm). */
 export function momentsFromRatios(config, a, b, R) {
   const common = a ** 4 + 4 * a ** 3 * b + 3 * a ** 2 * (4 * b + 1);
   const i1 = (common + a * b * (b ** 2 + 18) + b ** 2 * (b ** 2 + 3)) / (a + b);
@@ -696,7 +696,7 @@ export function checkParams(config, params) {
 // ------------------------------------------------------------------------------------
 // the explorer's views (thandle.explorer_model)
 
-/** What the explorer shows that depends on the body alone (explorer_model._body_views). */
+/** What the explorer shows that depends on the body alone (thandle.explorer_model.body_views). */
 export function bodyViews(config, a, b, R) {
   const { reduced, moments, mass } = momentsFromRatios(config, a, b, R);
   const code = intermediateAxisCode(reduced, config.rtol);

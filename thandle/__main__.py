@@ -23,7 +23,29 @@ from thandle.lab import EXPORT_SETTINGS, example_tosses, write_phyphox
 
 
 def main(argv: list[str] | None = None) -> Path:
-    """Run the command line with the arguments ``argv`` (default: ``sys.argv[1:]``); return what it wrote."""
+    """Run the command line.
+
+    Parameters
+    ----------
+    argv : list of str, optional
+        The arguments after ``python -m thandle`` (default: ``sys.argv[1:]``).
+
+    Returns
+    -------
+    pathlib.Path
+        The file or folder written. A bad argument (an unknown setting, a seed below 1)
+        ends the program with a usage message and exit status 2.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> from pathlib import Path
+    >>> with tempfile.TemporaryDirectory() as folder:
+    ...     written = main(["simulate-phyphox", str(Path(folder) / "toss.csv"), "--layout", "csv"])
+    ...     print(written.name, written.stat().st_size > 10_000)
+    written ...toss.csv
+    toss.csv True
+    """
     parser = argparse.ArgumentParser(prog="python -m thandle", description=__doc__.split("\n\n")[0])
     commands = parser.add_subparsers(dest="command", required=True)
     simulate = commands.add_parser("simulate-phyphox", help="write a simulated phone-toss recording")
@@ -32,7 +54,10 @@ def main(argv: list[str] | None = None) -> Path:
     simulate.add_argument("--layout", default="zip", choices=("zip", "folder", "csv"))
     simulate.add_argument("--seed", type=int, default=1, help="seed of the noise (positive)")
     args = parser.parse_args(argv)
-    written = write_phyphox(example_tosses(seed=args.seed).recording, args.out, args.export, args.layout)
+    try:
+        written = write_phyphox(example_tosses(seed=args.seed).recording, args.out, args.export, args.layout)
+    except ValueError as bad:  # a seed below 1, an output path of the wrong kind
+        parser.error(str(bad))
     print(f"written {written}")
     return written
 

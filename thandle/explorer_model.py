@@ -134,11 +134,12 @@ def motion_views(body, axis=2, epsilon=0.01, spin=kernel.SPIN) -> MotionViews:
     """
     if not isinstance(body, BodyViews):
         raise TypeError(f"body must be a BodyViews from body_views(), got {body!r}")
-    return kernel.motion_views(body, *_check_spin(axis, epsilon, spin))
+    return kernel.motion_views(body, *check_spin(axis, epsilon, spin))
 
 
-def _check_spin(axis, epsilon, spin) -> tuple[int, float, float]:
-    """The checked axis, tip and spin rate of :func:`motion_views`."""
+def check_spin(axis, epsilon, spin) -> tuple[int, float, float]:
+    """The checked axis, tip and spin rate of :func:`motion_views` (for the modules that
+    compute the explorer's views themselves; not in ``__all__``)."""
     return body_axis("axis", axis), fraction("epsilon", epsilon), nonzero_number("spin", spin)
 
 
@@ -174,7 +175,7 @@ def explorer_views(
     are far apart.
     """
     a, b, R = positive_number("a", a), positive_number("b", b), positive_number("R", R)
-    return kernel.explorer_views(a, b, R, *_check_spin(axis, epsilon, spin))
+    return kernel.explorer_views(a, b, R, *check_spin(axis, epsilon, spin))
 
 
 def model_constants() -> dict:

@@ -222,7 +222,16 @@ def _stale(chapters, records, cache, force) -> list[Path]:
         except KeyError:
             cached = None
         if cached is not None and (force or not is_current(records.get(chapter))):
-            why = "forced" if force else ("dependencies changed" if chapter in records else "no record")
+            previous = records.get(chapter)
+            why = (
+                "forced"
+                if force
+                else "no record"
+                if previous is None
+                else "a module came from elsewhere"
+                if previous["hash"] is None
+                else "dependencies changed"
+            )
             print(f"execute_chapters: dropping the cached {chapter} ({why})")
             cache.remove_cache(cached.pk)
             cached = None

@@ -69,3 +69,27 @@ def test_explorer_views_checks_each_argument_once(checks):
         "fraction('epsilon')",
         "nonzero_number('spin')",
     ]
+
+
+@pytest.mark.filterwarnings("ignore:Animation was deleted without rendering:UserWarning")
+def test_the_sweep_checks_its_arguments_once_however_many_frames_it_draws(checks):
+    """sweep_animation checks b_values, a, axis, epsilon and fps, and the spin it passes
+    itself; every frame's views come from the kernel, so drawing the three frames adds only
+    the checks of animation_html's own arguments."""
+    from thandle.plotting.animation import animation_html
+    from thandle.plotting.explorer import sweep_animation
+
+    sweep_animation([1.0, 4.0], dpi=20)  # the map's background is drawn once and cached
+    checks.clear()
+    anim = sweep_animation([1.0, 2.5, 4.0], a=3.0, axis=2, epsilon=0.02, dpi=20)
+    assert checks == [
+        "real_array('b_values')",
+        "positive_number('a')",
+        "body_axis('axis')",
+        "fraction('epsilon')",
+        "nonzero_number('spin')",
+        "count('fps')",
+    ]
+    checks.clear()
+    assert animation_html(anim, alt="b sweeps from 1 to 4.").count(";base64,") == 3
+    assert checks == ["text('alt')", "count('fps')", "choice('frame_format')"]

@@ -388,6 +388,13 @@ def test_the_command_line_runs_as_python_m_thandle(tmp_path):
         check=False,
     )
     assert refused.returncode == 2 and "invalid choice: 'tar'" in refused.stderr
+    seed = subprocess.run(
+        [sys.executable, "-m", "thandle", "simulate-phyphox", str(out), "--seed", "0"],
+        capture_output=True,
+        text=True,
+        check=False,
+    )
+    assert seed.returncode == 2 and "seed" in seed.stderr and "Traceback" not in seed.stderr
 
 
 # ----------------------------------------------------------------------------- the widget
@@ -439,3 +446,13 @@ def test_moments_figure_shows_the_fitted_ratios_as_bar_heights():
         bottom = rows.max()
         heights.append(bottom - np.median(tops))  # most columns are free of the error bar and marker
     assert np.allclose(np.array(heights) / heights[2], fit.moments, atol=0.01), (heights, fit.moments)
+
+
+def test_the_command_lines_example_runs():
+    """pytest's --doctest-modules leaves __main__.py alone: its example is run here."""
+    import doctest
+
+    import thandle.__main__ as command_line
+
+    result = doctest.testmod(command_line, optionflags=doctest.ELLIPSIS | doctest.NORMALIZE_WHITESPACE)
+    assert result.attempted == 3 and result.failed == 0

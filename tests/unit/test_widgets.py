@@ -311,3 +311,21 @@ def test_make_explorer_serves_the_explorer_chapter_on_loopback_only():
     assert "/voila 18-explorer.ipynb " in command and "--no-browser" in command
     assert "--Voila.ip=127.0.0.1" in command and "--port=8901" in command
     assert "show_tracebacks=False" in command
+
+
+def test_the_views_records_belong_to_explorer_model_and_pickle():
+    """The records are built by the kernel but carry the public module's name: they are
+    documented as thandle.explorer_model's and survive a pickle round trip."""
+    import pickle
+
+    from thandle import explorer_model
+
+    views = explorer_views(3.0, 4.0, axis=2, epsilon=0.01)
+    for record in (views, views.body, views.motion):
+        assert type(record).__module__ == "thandle.explorer_model"
+        assert getattr(explorer_model, type(record).__name__) is type(record)
+    back = pickle.loads(pickle.dumps(views))
+    assert type(back) is type(views) and back.motion.flip_interval == views.motion.flip_interval
+    assert np.array_equal(back.body.family, views.body.family) and np.array_equal(
+        back.motion.omega, views.motion.omega
+    )

@@ -143,7 +143,8 @@ class ExplorerViews:
     motion: MotionViews
 
 
-# The records are returned by thandle.explorer_model, and documented and pickled as its own.
+# The records are returned by thandle.explorer_model, and documented and pickled as its own
+# (inspect.getsource, which looks for them in that module's file, does not find them).
 for _record in (BodyViews, MotionViews, ExplorerViews):
     _record.__module__ = "thandle.explorer_model"
 

@@ -36,7 +36,12 @@ from matplotlib.ticker import MaxNLocator
 
 from .._kernels import explorer_model as model_kernel
 from .._validation import count, positive_number, real_array
-from ..explorer_model import SLIDERS, ExplorerViews, explorer_views
+from ..explorer_model import (
+    SLIDERS,
+    ExplorerViews,
+    check_spin,
+    explorer_views,  # noqa: F401 (the examples below call it)
+)
 from .regions import intermediate_axis_figure
 from .style import AXIS_COLORS, PALETTE, new_figure
 
@@ -56,9 +61,9 @@ __all__ = [
 ]
 
 _GID = "thandle-explorer"  # artists drawn by this module carry this gid, so a redraw can remove them
-#: The region map's window, 0 < a <= A_MAX and 0 < b <= B_MAX: the ranges of the explorer's sliders.
+#: The largest stem ratio a = H1 / R on the region map: the upper end of the explorer's a slider.
 A_MAX = SLIDERS["a"][1]
-#: See :data:`A_MAX`.
+#: The largest crossbar ratio b = H2 / R on the region map: the upper end of the explorer's b slider.
 B_MAX = SLIDERS["b"][1]
 
 
@@ -605,9 +610,9 @@ def sweep_animation(b_values, a=3.0, axis=2, epsilon=0.01, figsize=(8.0, 3.6), d
     Parameters
     ----------
     b_values : array_like, shape (n,)
-        The values of b = H2 / R, positive, at most 10 (the map's window); n >= 2.
+        The values of b = H2 / R, positive, at most :data:`B_MAX` (the map's window); n >= 2.
     a : float, optional
-        H1 / R, positive, at most 10.
+        H1 / R, positive, at most :data:`A_MAX`.
     axis : {1, 2, 3}, optional
         The axis spun about.
     epsilon : float, optional
@@ -642,7 +647,8 @@ def sweep_animation(b_values, a=3.0, axis=2, epsilon=0.01, figsize=(8.0, 3.6), d
     a = positive_number("a", a)
     if a > A_MAX:
         raise ValueError(f"a must be at most {A_MAX:g} (the map's window), got {a!r}")
-    first = explorer_views(a, float(b_values[0]), axis=axis, epsilon=epsilon)  # checks axis, epsilon
+    axis, epsilon, spin = check_spin(axis, epsilon, model_kernel.SPIN)
+    R = SLIDERS["R"][3]  # the explorer's starting radius, cm
     size = tuple(figsize)
     fps = count("fps", fps)
 
@@ -660,15 +666,8 @@ def sweep_animation(b_values, a=3.0, axis=2, epsilon=0.01, figsize=(8.0, 3.6), d
     ax3d = fig.add_axes((0.56, 0.0, 0.44, 0.86), projection="3d")
     ax3d.view_init(elev=22.0, azim=35.0)
 
-    R, motion = first.body.R, first.motion  # the radius, axis, tip and spin of every frame
-
     def draw(index):
-        b = float(b_values[index])
-        views = (
-            first
-            if index == 0
-            else model_kernel.explorer_views(a, b, R, motion.axis, motion.epsilon, motion.spin)
-        )
+        views = model_kernel.explorer_views(a, float(b_values[index]), R, axis, epsilon, spin)
         _draw_region_marker(overlay, views)
         _draw_polhode_view(ax3d, views)
         return []
