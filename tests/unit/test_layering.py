@@ -10,7 +10,8 @@ functions included, and two things are flagged:
 * ``other._name`` where ``other`` is a name bound to another module of the package
   (``from . import euler`` then ``euler._jacobi``, or ``thandle.euler._jacobi``).
 
-Dunder names (``__all__``, ``__version__``) are not private.
+Dunder names (``__all__``, ``__version__``) are not private. The build's tools and the
+benchmarks are held to the same rule: they use the package's plain names only.
 """
 
 from __future__ import annotations
@@ -129,3 +130,16 @@ def test_every_kind_of_reach_is_found(probe):
         "k._own (probe._kernels)",
         "probe.a._helper (probe.a)",
     ], found
+
+
+def test_the_build_and_the_benchmarks_use_no_underscore_name_of_the_package():
+    """tools/ and benchmarks/ use what the package exposes under plain names, so that a
+    renamed private helper cannot leave a benchmark or a build step calling what is gone."""
+    modules = {module_name(path, PACKAGE) for path in PACKAGE.rglob("*.py")}
+    found = [
+        line
+        for folder in ("tools", "benchmarks")
+        for path in sorted((PACKAGE.parent / folder).glob("*.py"))
+        for line in private_reaches(path, f"{folder}.{path.stem}", modules)
+    ]
+    assert not found, f"{len(found)} uses of the package's underscore names:\n  " + "\n  ".join(found)
