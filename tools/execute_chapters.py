@@ -223,15 +223,14 @@ def _stale(chapters, records, cache, force) -> list[Path]:
             cached = None
         if cached is not None and (force or not is_current(records.get(chapter))):
             previous = records.get(chapter)
-            why = (
-                "forced"
-                if force
-                else "no record"
-                if previous is None
-                else "a module came from elsewhere"
-                if previous["hash"] is None
-                else "dependencies changed"
-            )
+            if force:
+                why = "forced"
+            elif previous is None:
+                why = "no record"
+            elif previous["hash"] is None:
+                why = "a module came from elsewhere"
+            else:
+                why = "dependencies changed"
             print(f"execute_chapters: dropping the cached {chapter} ({why})")
             cache.remove_cache(cached.pk)
             cached = None
