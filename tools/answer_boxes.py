@@ -25,6 +25,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from compat import parallel_safe
 from docutils import nodes
 from execution_stamps import note_folder
 
@@ -91,4 +92,4 @@ def setup(app):
     # Before print_fixes' handler (priority 500), which notes every other HTML output.
     app.connect("doctree-resolved", _place_specs, priority=400)
     app.connect("html-page-context", _add_scripts)
-    return {"parallel_read_safe": True, "parallel_write_safe": True}
+    return parallel_safe()

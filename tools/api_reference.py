@@ -25,6 +25,8 @@ import pkgutil
 import re
 from pathlib import Path
 
+from compat import parallel_safe
+
 PACKAGE = "thandle"
 FOLDER = "api"
 
@@ -266,7 +268,7 @@ def setup(app):
     app.connect("autodoc-process-docstring", _drop_type_docstring, priority=400)
     app.connect("autodoc-process-docstring", _escape_bars, priority=400)
     app.connect("autodoc-process-docstring", _undo_inline_type, priority=600)
-    return {"parallel_read_safe": True, "parallel_write_safe": True}
+    return parallel_safe()
 
 
 if __name__ == "__main__":

@@ -35,7 +35,7 @@ from __future__ import annotations
 import gc
 from pathlib import Path
 
-from compat import script_attribute, script_file, script_identity
+from compat import parallel_safe, script_attribute, script_file, script_identity
 
 
 def _fix_page(app, pagename, templatename, context, doctree) -> None:
@@ -103,4 +103,4 @@ def setup(app):
     app.connect("html-page-context", _fix_page, priority=900)
     # Last of the doctree-read handlers, just before Sphinx pickles the doctree.
     app.connect("doctree-read", _adopt_stray_nodes, priority=900)
-    return {"parallel_read_safe": True, "parallel_write_safe": True}
+    return parallel_safe()

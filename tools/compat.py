@@ -27,9 +27,9 @@ entry are in ``tests/book/test_parallel_build.py``.
      :func:`nbval_notebook`, :func:`run_in_nbval_kernel`): nbval has no other way to run code
      in a chapter's kernel (``tests/book/nbval_reuse.py``: a third execution of every chapter
      less per `make test`);
-   - jupyter_client's ``LocalProvisioner`` attributes ``process``, ``pid``, ``pgid`` and
-     ``cwd`` (:func:`adopt_kernel_process`), set for a kernel the book's fork server started
-     (``tools/kernel_forkserver.py``);
+   - jupyter_client's ``LocalProvisioner``, whose ``launch_kernel`` the book's provisioner
+     extends and whose ``process``, ``pid``, ``pgid`` and ``cwd`` it sets for a kernel the
+     fork server started (:func:`forked_kernel_provisioner`; ``tools/kernel_forkserver.py``);
    - the ``filename``, ``priority`` and ``attributes`` of the script objects in Sphinx's page
      context (:func:`script_identity`), to drop sphinx-thebe's duplicate inline script
      (``tools/book_fixes.py``).
@@ -39,6 +39,7 @@ The other tools use Sphinx's, docutils' and jupyter-cache's public APIs only.
 
 from __future__ import annotations
 
+import functools
 from importlib.metadata import version
 
 #: The versions each entry was verified on (requirements.lock pins them).
@@ -53,6 +54,22 @@ VERIFIED = {
 }
 
 UNDECLARED_PARALLEL_SAFE = ("sphinx_multitoc_numbering", "sphinx-mathjax-offline", "sphinx_jupyterbook_latex")
+
+#: What a parallel build says of each extension that entries 1 and 2 mend, without them:
+#: ``tests/book/test_parallel_build.py`` builds a small book with each, to see that the
+#: entry is still needed and that it is enough.
+WITHOUT_ENTRY = {
+    "sphinx_proof": "merge_domaindata must be implemented",
+    **{name: "does not declare if it is safe for parallel reading" for name in UNDECLARED_PARALLEL_SAFE},
+}
+
+
+def parallel_safe() -> dict:
+    """The metadata every local extension of the book returns from its ``setup``: safe for
+    Sphinx's parallel read and write (each keeps no state across documents that a worker
+    would lose). Declared here, beside the declarations this module makes for the three
+    extensions that do not make their own."""
+    return {"parallel_read_safe": True, "parallel_write_safe": True}
 
 
 def check_versions(names=tuple(VERIFIED)) -> None:
@@ -142,13 +159,38 @@ def run_in_nbval_kernel(collector, code: str, timeout: float) -> tuple[list[dict
     return outputs, raised
 
 
-def adopt_kernel_process(provisioner, process, cwd: str) -> None:
-    """Make ``process`` (with the :class:`subprocess.Popen` methods the provisioner uses) the
-    kernel of jupyter_client's ``LocalProvisioner`` ``provisioner``, as its own launch would."""
-    check_versions(("jupyter_client",))
-    provisioner.process = process
-    provisioner.pid = provisioner.pgid = process.pid
-    provisioner.cwd = cwd
+@functools.cache
+def forked_kernel_provisioner():
+    """jupyter_client's ``LocalProvisioner``, launching through the book's fork server
+    (``tools/kernel_forkserver.py``) when one runs: it makes the forked kernel its
+    ``process`` (with ``pid``, ``pgid`` and ``cwd``), as its own launch would.
+
+    The class is the ``thandle-forked`` entry point (``compat:ForkedKernelProvisioner`` in
+    ``pyproject.toml``, reached through this module's ``__getattr__``), made when a kernel
+    manager first asks for it, so that Sphinx, which loads this module, does not import
+    jupyter_client.
+    """
+    import kernel_forkserver
+    from jupyter_client.provisioning import LocalProvisioner
+
+    class ForkedKernelProvisioner(LocalProvisioner):
+        async def launch_kernel(self, cmd: list[str], **kwargs):
+            process = kernel_forkserver.forked_kernel(cmd, kwargs)
+            if process is None:
+                return await super().launch_kernel(cmd, **kwargs)
+            check_versions(("jupyter_client",))
+            self.process = process
+            self.pid = self.pgid = process.pid
+            self.cwd = process.cwd
+            return self.connection_info
+
+    return ForkedKernelProvisioner
+
+
+def __getattr__(name: str):
+    if name == "ForkedKernelProvisioner":
+        return forked_kernel_provisioner()
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
 def script_identity(script) -> tuple:
@@ -176,4 +218,4 @@ def setup(app):
         app.setup_extension("sphinx_proof")
         app.add_domain(mergeable_proof_domain(), override=True)
     app.connect("builder-inited", _declare_parallel_safe)
-    return {"parallel_read_safe": True, "parallel_write_safe": True}
+    return parallel_safe()

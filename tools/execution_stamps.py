@@ -15,6 +15,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from compat import parallel_safe
+
 
 def note_files(app, paths) -> None:
     """Note each existing file of ``paths`` as a dependency of the page being read: when one
@@ -36,4 +38,4 @@ def _note_stamp(app, docname: str, source: list[str]) -> None:
 
 def setup(app):
     app.connect("source-read", _note_stamp)
-    return {"parallel_read_safe": True, "parallel_write_safe": True}
+    return parallel_safe()

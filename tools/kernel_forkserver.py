@@ -8,10 +8,12 @@ and the child runs ``ipykernel_launcher`` with the argument list, environment an
 directory the kernel manager asked for, in its own session.
 
 Kernels reach it through jupyter_client's documented extension point for starting kernels,
-a kernel provisioner: :class:`ForkedKernelProvisioner` is registered under the entry point
-group ``jupyter_client.kernel_provisioners`` as ``thandle-forked`` (``pyproject.toml``) and
-named in the metadata of the ``python3`` kernel spec that :func:`use_forked_kernels` writes
-under ``_build/jupyter`` and puts first on ``JUPYTER_PATH``. Any client that starts a kernel
+a kernel provisioner: ``compat.ForkedKernelProvisioner`` (``tools/compat.py``, which holds
+every touch of a library's internals), registered under the entry point group
+``jupyter_client.kernel_provisioners`` as ``thandle-forked`` (``pyproject.toml``), asks
+:func:`forked_kernel` for each kernel. It is named in the metadata of the ``python3``
+kernel spec that :func:`use_forked_kernels` writes under ``_build/jupyter`` and puts first
+on ``JUPYTER_PATH``. Any client that starts a kernel
 by its spec (nbclient for the cache fill, nbval under pytest) then gets a forked kernel,
 while a reader's Jupyter, which never sees that folder, starts ordinary ones. Without a
 running server (``THANDLE_KERNEL_SERVER`` unset) the provisioner launches the ordinary way.
@@ -34,8 +36,6 @@ import sys
 import tempfile
 import time
 from pathlib import Path
-
-from jupyter_client.provisioning import LocalProvisioner
 
 #: Imported by the server before it forks; each is imported by (nearly) every chapter.
 PRELOAD = (
@@ -95,7 +95,9 @@ def _serve(address: str) -> None:
     hooked = [name for name in SHELL_HOOKED if name in sys.modules]
     if hooked:
         raise RuntimeError(f"the fork server imported {hooked}, which must be imported inside a kernel")
-    # What the server holds lives as long as its kernels: left out of their collections.
+    # What the server holds lives as long as its kernels: left out of their collections
+    # (gc.freeze, documented for a process that forks without exec). The fill of every
+    # chapter takes about 11 % longer without it.
     gc.freeze()
     signal.signal(signal.SIGCHLD, lambda *_: _reap())  # kernels' CPU time counts as ours
     listener = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
@@ -177,8 +179,8 @@ class ForkedKernel:
 
     stdin = stdout = stderr = None
 
-    def __init__(self, pid: int) -> None:
-        self.pid = pid
+    def __init__(self, pid: int, cwd: str) -> None:
+        self.pid, self.cwd = pid, cwd
         self.returncode: int | None = None
 
     def poll(self) -> int | None:
@@ -229,32 +231,33 @@ def _connect(connection: socket.socket, address: str, wait_s: float = 120.0) -> 
             time.sleep(0.05)
 
 
-class ForkedKernelProvisioner(LocalProvisioner):
-    """jupyter_client's local provisioner, launching through the fork server when one runs."""
+def forked_kernel(cmd: list[str], options: dict) -> ForkedKernel | None:
+    """A kernel for ``cmd``, forked by the running server; None where it must be launched
+    the ordinary way (no server, another command, or streams the caller wants to hold).
 
-    async def launch_kernel(self, cmd: list[str], **kwargs):
-        if os.environ.get(REFUSE) == "1":
-            raise RuntimeError(
-                f"a kernel was asked for with {REFUSE}=1: the execution cache missed a notebook "
-                "that tools/execute_chapters.py should have executed"
-            )
-        stderr = kwargs.get("stderr")
-        quiet = getattr(stderr, "name", None) == os.devnull  # nbval's kernels
-        plain = kwargs.get("stdin") or kwargs.get("stdout") or (stderr and not quiet)
-        if not os.environ.get(SERVER) or not forkable(cmd) or plain or kwargs.get("independent"):
-            return await super().launch_kernel(cmd, **kwargs)
-        from compat import adopt_kernel_process
-
-        env = dict(kwargs.get("env") or os.environ)
-        cwd = str(kwargs.get("cwd") or os.getcwd())
-        request = {"argv": list(cmd), "env": env, "cwd": cwd, "quiet": quiet}
-        with socket.socket(socket.AF_UNIX, socket.SOCK_STREAM) as connection:
-            _connect(connection, os.environ[SERVER])
-            stream = connection.makefile("rwb")
-            stream.write(json.dumps(request).encode() + b"\n")
-            stream.flush()
-            adopt_kernel_process(self, ForkedKernel(int(stream.readline())), cwd)
-        return self.connection_info
+    ``options`` are the keyword arguments jupyter_client's provisioner got for the launch
+    (``env``, ``cwd``, ``stdin``, ``stdout``, ``stderr``, ``independent``). Raises
+    RuntimeError under ``THANDLE_REFUSE_KERNELS=1``: the execution cache missed a notebook.
+    """
+    if os.environ.get(REFUSE) == "1":
+        raise RuntimeError(
+            f"a kernel was asked for with {REFUSE}=1: the execution cache missed a notebook "
+            "that tools/execute_chapters.py should have executed"
+        )
+    stderr = options.get("stderr")
+    quiet = getattr(stderr, "name", None) == os.devnull  # nbval's kernels
+    plain = options.get("stdin") or options.get("stdout") or (stderr and not quiet)
+    if not os.environ.get(SERVER) or not forkable(cmd) or plain or options.get("independent"):
+        return None
+    env = dict(options.get("env") or os.environ)
+    cwd = str(options.get("cwd") or os.getcwd())
+    request = {"argv": list(cmd), "env": env, "cwd": cwd, "quiet": quiet}
+    with socket.socket(socket.AF_UNIX, socket.SOCK_STREAM) as connection:
+        _connect(connection, os.environ[SERVER])
+        stream = connection.makefile("rwb")
+        stream.write(json.dumps(request).encode() + b"\n")
+        stream.flush()
+        return ForkedKernel(int(stream.readline()), cwd)
 
 
 class ForkServer:

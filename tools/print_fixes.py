@@ -33,6 +33,7 @@ import os
 import re
 from pathlib import Path
 
+from compat import parallel_safe
 from docutils import nodes
 from sphinx.util import logging
 
@@ -175,4 +176,4 @@ def setup(app):
     app.connect("doctree-resolved", _print_animations)
     # After sphinx-book-theme's own handler, which fills header_buttons.
     app.connect("html-page-context", _download_button, priority=950)
-    return {"parallel_read_safe": True, "parallel_write_safe": True}
+    return parallel_safe()

@@ -25,6 +25,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from compat import parallel_safe
 from execution_stamps import note_folder
 
 MARKER = 'class="thandle-static-explorer"'
@@ -75,4 +76,4 @@ def setup(app):
     app.connect("html-page-context", _add_flip3d)
     app.connect("source-read", _note_data)
     app.connect("html-page-context", _add_explorer)
-    return {"parallel_read_safe": True, "parallel_write_safe": True}
+    return parallel_safe()

@@ -2,9 +2,9 @@
 
 Loaded by the repository's root ``conftest.py``. Under nbval (``--nbval-lax``) each
 chapter runs once in a kernel held by its ``IPyNbFile`` collector. nbval has no public
-API for code of ours to run in that kernel: this plugin reads its test items (``IPyNbCell``,
-the ``kernel`` of their parent) through the functions of ``tools/compat.py``, verified for the
-nbval version it guards (checked when the plugin loads). The plugin:
+API for code of ours to run in that kernel: this plugin reads nbval's cell items and their
+notebook's kernel only through the functions of ``tools/compat.py``, verified for the nbval
+version it guards (checked when the plugin loads). The plugin:
 
 0. starts the chapters' kernels from a fork server (``tools/kernel_forkserver.py``), as the
    book's build does; ``THANDLE_FRESH_KERNELS=1`` starts them from nothing;

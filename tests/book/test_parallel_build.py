@@ -20,6 +20,10 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
 TOOLS = ROOT / "tools"
+sys.path.insert(0, str(TOOLS))
+
+from compat import WITHOUT_ENTRY  # noqa: E402
+
 #: The sphinx-build of the environment running the tests (`make test` runs them in its venv).
 SPHINX = [str(Path(sys.executable).parent / "sphinx-build"), "-W", "--keep-going", "-q"]
 #: The environment `make book` gives Sphinx (see SPHINX_ENV in the Makefile).
@@ -113,15 +117,7 @@ def _build(book: Path, jobs: int) -> subprocess.CompletedProcess:
     )
 
 
-@pytest.mark.parametrize(
-    ("extension", "says"),
-    [
-        ("sphinx_proof", "merge_domaindata must be implemented"),
-        ("sphinx_multitoc_numbering", "does not declare if it is safe for parallel reading"),
-        ("sphinx-mathjax-offline", "does not declare if it is safe for parallel reading"),
-        ("sphinx_jupyterbook_latex", "does not declare if it is safe for parallel reading"),
-    ],
-)
+@pytest.mark.parametrize(("extension", "says"), sorted(WITHOUT_ENTRY.items()))
 def test_each_compat_entry_is_needed_and_enough(tmp_path, extension, says):
     extensions = list(dict.fromkeys(["sphinx_proof", extension]))
     without = _build(_small_book(tmp_path / "without", extensions), jobs=2)
