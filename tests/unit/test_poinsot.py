@@ -31,22 +31,25 @@ TWO_PI = 2.0 * math.pi
 
 
 def integrate_attitude(I, omega0, t, rtol=1e-12, atol=1e-14):
-    """Body -> space rotations at the times t (R(0) = identity) and body omega, by DOP853."""
-    i1, i2, i3 = I
+    """Body -> space rotations at the times t (R(0) = identity) and body omega, by DOP853.
+
+    The right-hand side works on Python floats (numpy scalars' arithmetic costs several
+    times more, and the integrations near equal moments take tens of thousands of steps)."""
+    i1, i2, i3 = (float(m) for m in I)
+    k1, k2, k3 = (i2 - i3) / i1, (i3 - i1) / i2, (i1 - i2) / i3
 
     def rhs(_time, y):
-        w1, w2, w3, s, x, yq, z = y
-        dw = [(i2 - i3) / i1 * w2 * w3, (i3 - i1) / i2 * w3 * w1, (i1 - i2) / i3 * w1 * w2]
-        # q (x) (0, w) / 2 with q = (s, x, y, z)
-        dq = 0.5 * np.array(
-            [
-                -(x * w1 + yq * w2 + z * w3),
-                s * w1 + yq * w3 - z * w2,
-                s * w2 + z * w1 - x * w3,
-                s * w3 + x * w2 - yq * w1,
-            ]
-        )
-        return np.concatenate([dw, dq])
+        w1, w2, w3, s, x, yq, z = y.tolist()
+        return [
+            k1 * w2 * w3,
+            k2 * w3 * w1,
+            k3 * w1 * w2,
+            # q (x) (0, w) / 2 with q = (s, x, y, z)
+            0.5 * -(x * w1 + yq * w2 + z * w3),
+            0.5 * (s * w1 + yq * w3 - z * w2),
+            0.5 * (s * w2 + z * w1 - x * w3),
+            0.5 * (s * w3 + x * w2 - yq * w1),
+        ]
 
     y0 = np.concatenate([omega0, [1.0, 0.0, 0.0, 0.0]])
     sol = solve_ivp(rhs, (0.0, t[-1]), y0, method="DOP853", t_eval=t, rtol=rtol, atol=atol)
