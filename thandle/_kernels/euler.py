@@ -16,7 +16,7 @@ from scipy.spatial.transform import Rotation
 from scipy.special import ellipj, ellipkinc, ellipkm1
 
 from .._moments import is_steady_spin
-from .._rhs import ivp_rhs
+from .._rhs import euler_kernel, ivp_rhs
 
 __all__: list[str] = []  # internal; not part of the public API
 
@@ -200,21 +200,22 @@ def solve_numeric(moments, w0, times, method, rtol, atol) -> np.ndarray:
 
 def orientation(moments, w0, times, rtol, atol) -> tuple[Rotation, np.ndarray]:
     """:func:`thandle.euler.orientation` on checked arguments."""
-    euler = ivp_rhs(moments)
+    acceleration = euler_kernel(moments)
 
-    def rhs(time: float, y: np.ndarray) -> np.ndarray:
-        w = y[:3]
-        x, yq, z, s = y[3:] / np.linalg.norm(y[3:])
+    def rhs(_time: float, y: np.ndarray) -> list[float]:
+        # Python floats: DOP853 calls this 12 times a step, and numpy scalars' arithmetic
+        # would cost several times more
+        w1, w2, w3 = y[:3].tolist()
+        q = y[3:]
+        x, yq, z, s = (q / np.linalg.norm(q)).tolist()
         # q (x) (omega, 0) / 2 for q = (x, y, z, s), scalar last
-        dq = 0.5 * np.array(
-            [
-                s * w[0] + yq * w[2] - z * w[1],
-                s * w[1] + z * w[0] - x * w[2],
-                s * w[2] + x * w[1] - yq * w[0],
-                -(x * w[0] + yq * w[1] + z * w[2]),
-            ]
-        )
-        return np.concatenate([euler(time, w), dq])
+        return [
+            *acceleration(w1, w2, w3),
+            0.5 * (s * w1 + yq * w3 - z * w2),
+            0.5 * (s * w2 + z * w1 - x * w3),
+            0.5 * (s * w3 + x * w2 - yq * w1),
+            0.5 * -(x * w1 + yq * w2 + z * w3),
+        ]
 
     y0 = np.concatenate([w0, [0.0, 0.0, 0.0, 1.0]])
     if times[-1] == 0.0:
