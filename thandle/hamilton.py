@@ -41,6 +41,7 @@ k*x(t)**2/2 + p_x**2/(2*m)
 from __future__ import annotations
 
 from collections.abc import Sequence
+from functools import lru_cache
 
 import sympy as sp
 from sympy.core.function import AppliedUndef
@@ -63,10 +64,11 @@ __all__ = [
 # --------------------------------------------------------------------------- validation
 
 
-def _check_momenta(name: str, value, coords, allow_none: bool = True) -> list[sp.Symbol]:
-    """One distinct sympy Symbol per coordinate (None: the default names p_<q>, where allowed)."""
+def _check_momenta(name: str, value, coords, allow_none: bool = True) -> tuple[sp.Symbol, ...]:
+    """One distinct sympy Symbol per coordinate (None: the default names p_<q>, where allowed),
+    as a tuple: the cached kernels take it as a key."""
     if value is None and allow_none:
-        return _momentum_symbols(coords)
+        return tuple(_momentum_symbols(coords))
     if isinstance(value, (str, bytes)) or not isinstance(value, Sequence) or isinstance(value, sp.Basic):
         raise TypeError(f"{name} must be a list of sympy Symbols, one per coordinate, got {value!r}")
     momenta = list(value)
@@ -79,7 +81,7 @@ def _check_momenta(name: str, value, coords, allow_none: bool = True) -> list[sp
             raise TypeError(f"{name} must contain sympy Symbols, got {p!r} in {value!r}")
     if len(set(momenta)) != len(momenta):
         raise ValueError(f"{name} must not repeat a symbol, got {value!r}")
-    return momenta
+    return tuple(momenta)
 
 
 def _check_phase_function(name: str, value, coords, time) -> sp.Expr:
@@ -109,7 +111,11 @@ def _plain(expr, coords, time, v):
     return sp.sympify(expr).subs({q.diff(time): s for q, s in zip(coords, v)})
 
 
-def _velocities(lagrangian, coords, time, momenta) -> list[sp.Expr]:
+# The Legendre transform is cached (the arguments are checked, hashable sympy objects and
+# tuples): a chapter, its exercises and the tests transform the same Lagrangian again, and
+# the simplifications take up to a second each time.
+@lru_cache(maxsize=128)
+def _velocities(lagrangian, coords, time, momenta) -> tuple[sp.Expr, ...]:
     """Solve p = dL/dq' for q' (checked arguments); ValueError on a singular kinetic matrix."""
     v = _velocity_dummies(coords)
     plain = _plain(lagrangian, coords, time, v)
@@ -133,9 +139,10 @@ def _velocities(lagrangian, coords, time, momenta) -> list[sp.Expr]:
                 "the Legendre transform needs a unique solution"
             )
         solution = [solutions[0][s] for s in v]
-    return [sp.simplify(e) for e in solution]
+    return tuple(sp.simplify(e) for e in solution)
 
 
+@lru_cache(maxsize=128)
 def _hamiltonian(lagrangian, coords, time, momenta) -> sp.Expr:
     v = _velocity_dummies(coords)
     rates = _velocities(lagrangian, coords, time, momenta)
@@ -231,7 +238,7 @@ def velocities(lagrangian, coordinates, time, momenta=None) -> list[sp.Expr]:
     """
     lagrangian, coords, time = check_lagrangian_arguments(lagrangian, coordinates, time)
     momenta = _check_momenta("momenta", momenta, coords)
-    return _velocities(lagrangian, coords, time, momenta)
+    return list(_velocities(lagrangian, coords, time, momenta))
 
 
 def hamiltonian(lagrangian, coordinates, time, momenta=None) -> sp.Expr:
