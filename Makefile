@@ -69,9 +69,10 @@ pdf: $(STAMP) $(ASSETS) $(EXPLORER_DATA)
 	@echo "The PDF: $(CURDIR)/$(HTML)/thandle-book.pdf"
 
 # The fast loop while editing the package: its doctests and tests/unit. Needs only
-# the venv (no book build, no browser), under a minute.
+# the venv (no book build, no browser), under a minute. Without nbval (-p no:nbval): no
+# test here runs a notebook, and importing it (nbformat, jsonschema) costs each process a second.
 check: $(STAMP)
-	$(BIN)/python -m pytest -q -n $(JOBS) --doctest-modules thandle tests/unit
+	$(BIN)/python -m pytest -q -n $(JOBS) -p no:nbval --doctest-modules thandle tests/unit
 
 # ruff: lint and format check of the Python code (configured in pyproject.toml).
 lint: $(STAMP)

@@ -28,7 +28,6 @@ import functools
 from collections.abc import Callable
 from pathlib import Path
 
-import nbformat
 from nbval_reuse import Probe, book_outputs
 from pages import ROOT, toc_files
 
@@ -36,6 +35,9 @@ CHECKERS = ("check", "check_symbolic", "check_lagrangian", "check_charge")
 
 
 def notebook(name: str):
+    # imported here: it takes about a second, and `make check` loads this plugin but reads no notebook
+    import nbformat
+
     return nbformat.read(ROOT / f"{name}.ipynb", as_version=4)
 
 

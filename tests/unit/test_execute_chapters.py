@@ -1,11 +1,14 @@
-"""tools/execute_chapters.py: what it stores of a cell's printed text."""
+"""tools/execute_chapters.py: what it stores of a cell's printed text.
+
+nbformat and myst_nb are imported inside the tests that use them: importing either takes
+about a second (jsonschema's format checkers), which every worker of `make check` would
+otherwise spend collecting this file.
+"""
 
 from __future__ import annotations
 
 import sys
 from pathlib import Path
-
-import nbformat
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "tools"))
 
@@ -13,10 +16,11 @@ import execute_chapters  # noqa: E402
 import kernel_forkserver  # noqa: E402
 import pytest  # noqa: E402
 from execute_chapters import merge_stream_chunks  # noqa: E402
-from myst_nb.core.utils import coalesce_streams  # noqa: E402
 
 
 def _cell(*outputs):
+    import nbformat
+
     notebook = nbformat.v4.new_notebook()
     notebook.cells = [nbformat.v4.new_code_cell("print()")]
     notebook.cells[0].outputs = [nbformat.from_dict(output) for output in outputs]
@@ -31,6 +35,8 @@ FIGURE = {"output_type": "display_data", "data": {"text/plain": "<Figure>"}, "me
 
 
 def test_a_print_split_from_its_newline_reaches_the_page_as_printed():
+    from myst_nb.core.utils import coalesce_streams
+
     notebook = _cell(_stream("a: True"), _stream("\nb: True\n"))
     # Unmerged, myst-nb's nb_merge_streams makes a blank line of the split.
     assert coalesce_streams([dict(o) for o in notebook.cells[0].outputs])[0]["text"] == "a: True\n\nb: True\n"
@@ -55,6 +61,8 @@ def test_each_run_of_streams_is_joined_per_stream_and_other_outputs_keep_their_p
 
 
 def test_cells_without_outputs_are_left_alone():
+    import nbformat
+
     notebook = nbformat.v4.new_notebook()
     notebook.cells = [nbformat.v4.new_markdown_cell("text"), nbformat.v4.new_code_cell("x = 1")]
     merge_stream_chunks(notebook)
