@@ -185,6 +185,21 @@ def execute_one(path: str, cwd: str, timeout, allow_errors: bool) -> dict:
     } | first
 
 
+def expected_cost(path: Path, times: dict) -> tuple[bool, float]:
+    """Sort key of the fill, the largest first, so that the workers finish together: a
+    chapter's last recorded time (seconds), else the length of its code (characters).
+
+    A cold build has no recorded times; then the chapter with the most code usually runs
+    longest, and the one that ran last in the table of contents would otherwise keep a
+    single worker busy at the end. A chapter without a time goes before those with one.
+    """
+    recorded = times.get(str(path.relative_to(ROOT)), {}).get("total_s")
+    if recorded is not None:
+        return False, recorded
+    cells = json.loads(path.read_text(encoding="utf-8"))["cells"]
+    return True, sum(len("".join(c["source"])) for c in cells if c["cell_type"] == "code")
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--jobs", "-j", type=int, default=int(os.environ.get("JOBS", os.cpu_count() or 1)))
@@ -261,8 +276,7 @@ def _fill(args, config: dict, server) -> int:
     times = json.loads(TIMES_FILE.read_text()) if TIMES_FILE.is_file() else {}
     failures = []
     start = time.perf_counter()
-    # The longest chapters first, by last recorded time, so the workers finish together.
-    stale.sort(key=lambda p: -(times.get(str(p.relative_to(ROOT)), {}).get("total_s") or 0))
+    stale.sort(key=lambda p: expected_cost(p, times), reverse=True)
     if stale and server is not None:
         server.wait_ready()  # before the pool forks: the workers inherit its address
     workers = max(1, min(args.jobs, len(stale)))

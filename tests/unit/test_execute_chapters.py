@@ -1,4 +1,4 @@
-"""tools/execute_chapters.py: what it stores of a cell's printed text.
+"""tools/execute_chapters.py: what it stores of a cell's printed text, and the order it runs the chapters in.
 
 nbformat and myst_nb are imported inside the tests that use them: importing either takes
 about a second (jsonschema's format checkers), which every worker of `make check` would
@@ -7,6 +7,7 @@ otherwise spend collecting this file.
 
 from __future__ import annotations
 
+import json
 import sys
 from pathlib import Path
 
@@ -15,6 +16,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "tools"))
 import execute_chapters  # noqa: E402
 import kernel_forkserver  # noqa: E402
 import pytest  # noqa: E402
+from chapter_deps import ROOT, toc_notebooks  # noqa: E402
 from execute_chapters import merge_stream_chunks  # noqa: E402
 
 
@@ -88,3 +90,22 @@ def test_the_fork_server_is_closed_when_the_fill_returns(monkeypatch, fill):
     except ZeroDivisionError:
         pass
     assert server.closed
+
+
+def test_a_cold_fill_starts_with_the_chapters_that_have_the_most_code():
+    chapters = toc_notebooks()
+    code = {}
+    for path in chapters:
+        cells = json.loads(path.read_text(encoding="utf-8"))["cells"]
+        code[path] = sum(len("".join(cell["source"])) for cell in cells if cell["cell_type"] == "code")
+    order = sorted(chapters, key=lambda p: execute_chapters.expected_cost(p, {}), reverse=True)
+    assert [code[p] for p in order] == sorted(code.values(), reverse=True)
+    assert order[0] != chapters[0] and order[-1] != chapters[-1]  # not the table of contents' order
+
+
+def test_recorded_times_order_the_fill_and_a_chapter_without_one_goes_first():
+    first, *others = toc_notebooks()
+    # recorded times that grow along the table of contents
+    times = {str(p.relative_to(ROOT)): {"total_s": float(i)} for i, p in enumerate(others)}
+    order = sorted([first, *others], key=lambda p: execute_chapters.expected_cost(p, times), reverse=True)
+    assert order == [first, *reversed(others)]
