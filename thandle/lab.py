@@ -688,16 +688,39 @@ class FreeRotationFit:
 
 class _Model:
     """The parameter vector of a fit: log(I2/I1), log(I3/I1), omega0 of each interval in the
-    principal axes, then the bias and the rotation vector of the axes where they are fitted."""
+    principal axes, then the bias and the rotation vector of the axes where they are fitted.
+
+    A finite-difference Jacobian changes one parameter at a time, which leaves the exact
+    solution of every interval whose moments and omega0 it does not touch as it was (and
+    that of every interval for a column of the bias or the axes): ``residuals`` keeps the
+    solutions of the last few parameter vectors, keyed by the bytes of the moments and of
+    omega0, and takes them from there instead of solving again (the same numbers).
+    """
 
     def __init__(self, segments, fit_bias: bool, fit_axes: bool) -> None:
         self.segments = segments  # (time since the interval's start, measured omega) per interval
         self.k = len(segments)
         self.fit_bias, self.fit_axes = fit_bias, fit_axes
         self.size = 2 + 3 * self.k + 3 * fit_bias + 3 * fit_axes
+        self._solutions: dict[tuple[int, bytes, bytes], np.ndarray] = {}
+        # enough for the base point and every column of one Jacobian, twice over
+        self._kept = 2 * self.k * (self.size + 1)
+
+    def _solution(self, i: int, moments: np.ndarray, w0: np.ndarray) -> np.ndarray:
+        """The exact solution of interval ``i`` (principal axes) from ``w0`` for ``moments``."""
+        key = (i, moments.tobytes(), w0.tobytes())
+        solution = self._solutions.get(key)
+        if solution is None:
+            solution = torque_free_exact(moments, w0, self.segments[i][0])
+            solution.flags.writeable = False
+            if len(self._solutions) >= self._kept:
+                del self._solutions[next(iter(self._solutions))]  # the oldest
+            self._solutions[key] = solution
+        return solution
 
     def unpack(self, x: np.ndarray):
-        moments = np.exp(np.r_[0.0, np.clip(x[:2], -30.0, 30.0)])  # a step far out must not overflow
+        # clipped: a step far out must not overflow
+        moments = np.exp(np.concatenate(([0.0], np.clip(x[:2], -30.0, 30.0))))
         omega0 = x[2 : 2 + 3 * self.k].reshape(self.k, 3)
         at = 2 + 3 * self.k
         bias = x[at : at + 3] if self.fit_bias else np.zeros(3)
@@ -708,8 +731,8 @@ class _Model:
     def residuals(self, x: np.ndarray) -> np.ndarray:
         moments, omega0, bias, axes = self.unpack(x)
         parts = [
-            (torque_free_exact(moments, w0, tau) @ axes.T + bias - measured).ravel()
-            for w0, (tau, measured) in zip(omega0, self.segments)
+            (self._solution(i, moments, w0) @ axes.T + bias - measured).ravel()
+            for i, (w0, (_, measured)) in enumerate(zip(omega0, self.segments))
         ]
         return np.concatenate(parts)
 

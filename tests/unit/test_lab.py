@@ -316,6 +316,27 @@ def test_predict_is_the_fitted_model():
         fit.predict(t, interval=1)
 
 
+def test_fit_of_several_flights_reports_the_residuals_of_its_model():
+    # the fit reuses the exact solution of each flight between evaluations of its Jacobian;
+    # the residual it reports must be that of the fitted model on every flight
+    sim = simulate_tosses(
+        PHONE,
+        [[15.0, 0.6, -0.4], [-14.0, 0.4, 0.5], [16.0, -0.5, 0.3]],
+        [0.6, 0.5, 0.6],
+        noise=0.02,
+        bias=[0.01, -0.01, 0.01],
+        seed=8,
+    )
+    rec = sim.recording
+    fit = fit_free_rotation(rec.t, rec.omega, sim.flights, fit_bias=True)
+    squares = []
+    for i, (start, end) in enumerate(sim.flights):
+        inside = (rec.t >= start) & (rec.t <= end)
+        squares.append((fit.predict(rec.t[inside], interval=i) - rec.omega[inside]).ravel() ** 2)
+    assert fit.n_samples == sum(part.size for part in squares) // 3
+    assert np.isclose(fit.residual_rms, np.sqrt(np.mean(np.concatenate(squares))), rtol=1e-9)
+
+
 def test_fit_refuses_an_interval_with_fewer_samples_than_parameters():
     t = np.linspace(0.0, 1.0, 101)
     omega = torque_free_exact(PHONE, [15.0, 0.5, 0.5], t)
