@@ -12,6 +12,7 @@ import dataclasses
 
 import numpy as np
 import pytest
+from scipy.spatial.transform import Rotation
 
 from thandle.euler import orientation, polhode_period, torque_free_exact
 from thandle.integrators import METHODS, solve_free_body
@@ -138,6 +139,29 @@ def test_splitting_keeps_the_space_frame_angular_momentum(order):
     sol = solve_free_body(I, OMEGA0, 100 * PERIOD, PERIOD / 20, "splitting", order=order)
     space = sol.attitude.apply(I * sol.omega)
     assert np.max(np.abs(space - I * OMEGA0)) < 1e-12 * np.linalg.norm(I * OMEGA0)
+
+
+@pytest.mark.parametrize("order", [2, 4])
+def test_splitting_steps_are_compositions_of_the_exact_flows(order):
+    """Each step turns the body and J about x1, x2, x3, x2, x1 for h/2, h/2, h, h/2, h/2 (times
+    gamma1, gamma2, gamma1 for order 4) by theta = J_k tau / I_k, as scipy's rotations do."""
+    h, steps = 0.3, 4
+    weights = (
+        [1.0] if order == 2 else [1 / (2 - 2 ** (1 / 3)), 1 - 2 / (2 - 2 ** (1 / 3)), 1 / (2 - 2 ** (1 / 3))]
+    )
+    flows = [(axis, fraction * weight * h) for weight in weights for axis, fraction in
+             ((0, 0.5), (1, 0.5), (2, 1.0), (1, 0.5), (0, 0.5))]  # fmt: skip
+    J, attitude = I * OMEGA0, Rotation.identity()
+    omegas, quaternions = [OMEGA0], [attitude.as_quat()]
+    for _ in range(steps):
+        for axis, tau in flows:
+            turn = Rotation.from_rotvec(np.eye(3)[axis] * J[axis] * tau / I[axis])
+            J, attitude = turn.inv().apply(J), attitude * turn
+        omegas.append(J / I)
+        quaternions.append(attitude.as_quat(canonical=False))
+    sol = solve_free_body(I, OMEGA0, steps * h, h, "splitting", order=order)
+    assert np.allclose(sol.omega, omegas, rtol=0.0, atol=1e-14)
+    assert np.allclose(sol.quaternion, quaternions, rtol=0.0, atol=1e-14)
 
 
 @pytest.mark.parametrize("method", METHODS)
