@@ -730,10 +730,12 @@ class _Model:
 
     def residuals(self, x: np.ndarray) -> np.ndarray:
         moments, omega0, bias, axes = self.unpack(x)
-        parts = [
-            (self._solution(i, moments, w0) @ axes.T + bias - measured).ravel()
-            for i, (w0, (_, measured)) in enumerate(zip(omega0, self.segments))
-        ]
+        parts = []
+        for i, (w0, (_, measured)) in enumerate(zip(omega0, self.segments)):
+            model = self._solution(i, moments, w0)
+            if self.fit_axes:  # (the identity otherwise)
+                model = model @ axes.T
+            parts.append((model + bias - measured).ravel())
         return np.concatenate(parts)
 
 
