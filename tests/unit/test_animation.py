@@ -5,6 +5,7 @@ animation (frames, size, offline, alt text)."""
 from __future__ import annotations
 
 import re
+import warnings
 
 import numpy as np
 import pytest
@@ -12,6 +13,7 @@ import pytest
 import thandle.plotting.animation as animation
 from thandle import THandle
 from thandle.animation import handle_faces, space_motion
+from thandle.book import BOOK_HANDLE
 from thandle.euler import torque_free_exact
 from thandle.flip import flip_times, perturbed_spin
 from thandle.plotting.animation import animation_html, spin_animation, spin_funcanimation
@@ -123,3 +125,23 @@ def test_size_budget_is_enforced(monkeypatch):
     monkeypatch.setattr(animation, "MAX_HTML_BYTES", 20_000)
     with pytest.raises(ValueError, match="bytes of HTML"):
         spin_animation(HANDLE, [0.05, 1.0, 0.0], 5.0, frames=6, dpi=40)
+
+
+def test_no_overflow_warning_from_the_ragged_faces(monkeypatch):
+    """The handle's faces have 4 or 20 vertices; the padding matplotlib adds to a list of such
+    polygons is uninitialised memory, which numpy warns about when it holds huge values
+    (matplotlib issue #32272). Filled with huge values here, every time: no warning."""
+    empty = np.empty
+
+    def poisoned(shape, *args, **kwargs):
+        out = empty(shape, *args, **kwargs)
+        if out.dtype.kind == "f":
+            out.fill(np.finfo(out.dtype).max)
+        return out
+
+    anim = spin_funcanimation(BOOK_HANDLE, [0.05, 1.0, 0.0], 5.0, frames=3, dpi=30)  # sizes in m
+    monkeypatch.setattr(np, "empty", poisoned)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        html = animation_html(anim, alt="spin")
+    assert html.count("data:image/jpeg") == 3

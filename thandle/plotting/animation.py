@@ -60,19 +60,39 @@ _GLYPHS = {  # font-awesome icon -> plain text, so the controls need no web font
 
 
 # --------------------------------------------------------------------------------------
-# validation helpers (module-private)
+# drawing helpers (module-private)
 
 
-def _shade(faces: list[np.ndarray], colors: np.ndarray, light: np.ndarray) -> np.ndarray:
-    """Lambert shading: each face's colour scaled by how much its outer normal faces the light."""
-    out = np.empty((len(faces), 4))
-    for index, face in enumerate(faces):
-        normal = np.cross(face[1] - face[0], face[2] - face[0])
-        norm = np.linalg.norm(normal)
-        lit = abs(float(normal @ light)) / norm if norm > 0 else 0.0
-        out[index, :3] = colors[index, :3] * (0.45 + 0.55 * lit)
-        out[index, 3] = 1.0
+def _shade(corners: np.ndarray, colors: np.ndarray, light: np.ndarray) -> np.ndarray:
+    """Lambert shading: each face's colour scaled by how much its outer normal faces the light.
+
+    ``corners`` (shape (faces, 3, 3)) holds the first three vertices of each face, in order.
+    """
+    normal = np.cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0])
+    norm = np.linalg.norm(normal, axis=1)
+    lit = np.zeros(len(normal))
+    np.divide(np.abs(np.vecdot(normal, light)), norm, out=lit, where=norm > 0)
+    out = np.ones((len(normal), 4))
+    out[:, :3] = colors[:, :3] * (0.45 + 0.55 * lit)[:, None]
     return out
+
+
+def _padded(faces: list[np.ndarray]) -> np.ma.MaskedArray:
+    """The polygons ``faces`` (each shape (n_k, 3)) as one array (faces, max n_k, 3), the padding masked.
+
+    :class:`~mpl_toolkits.mplot3d.art3d.Poly3DCollection` pads a list of polygons with
+    different numbers of vertices itself, with uninitialised memory, and projects the
+    padding too: huge garbage values there make numpy warn "overflow encountered in dot"
+    (matplotlib issue #32272). Handed an array, it uses this one, with finite (zero) padding
+    and the same mask, so it draws the same polygons.
+    """
+    size = max(len(face) for face in faces)
+    data = np.zeros((len(faces), size, 3))
+    mask = np.ones(data.shape, dtype=bool)
+    for index, face in enumerate(faces):
+        data[index, : len(face)] = face
+        mask[index, : len(face)] = False
+    return np.ma.MaskedArray(data, mask=mask)
 
 
 def spin_funcanimation(
@@ -147,6 +167,8 @@ def _spin_funcanimation(handle: THandle, w0, duration, frames, fps, dpi, size, e
     motion = SpaceMotion(times, *space_motion(handle, w0, times))
     frame_index = np.searchsorted(motion.t, t)
     faces, labels = handle_faces(handle, 20)
+    faces = _padded(faces)
+    vertices = faces.data.reshape(-1, 3)  # every face's vertices, the padding included
     grey, x2_colour = np.array(to_rgba("#BBBBBB")), np.array(to_rgba(AXIS_COLORS[2]))
     base = np.array([x2_colour if label == "crossbar +x2" else grey for label in labels])
     extent = 0.6 * handle.extent
@@ -224,9 +246,9 @@ def _spin_funcanimation(handle: THandle, w0, duration, frames, fps, dpi, size, e
     def draw(i: int):
         row = frame_index[i]
         rotation = motion.rotation[row]
-        placed = [rotation.apply(face) for face in faces]
-        body.set_verts(placed)
-        body.set_facecolor(_shade(placed, base, light))
+        placed = rotation.apply(vertices).reshape(faces.shape)
+        body.set_verts(np.ma.MaskedArray(placed, mask=faces.mask))
+        body.set_facecolor(_shade(placed[:, :3], base, light))
         tip = rotation.apply([0.0, 0.6 * handle.H2 + 0.4 * extent, 0.0])
         x2_line.set_data_3d([0.0, tip[0]], [0.0, tip[1]], [0.0, tip[2]])
         x2_tip.set_data_3d([tip[0]], [tip[1]], [tip[2]])
