@@ -145,3 +145,11 @@ def test_no_overflow_warning_from_the_ragged_faces(monkeypatch):
         warnings.simplefilter("error")
         html = animation_html(anim, alt="spin")
     assert html.count("data:image/jpeg") == 3
+
+
+def test_each_frame_is_drawn_once():
+    anim = spin_funcanimation(HANDLE, [0.05, 1.0, 0.0], 5.0, frames=4, dpi=30)
+    draws = []
+    anim._fig.canvas.mpl_connect("draw_event", draws.append)
+    animation_html(anim, alt="spin")
+    assert len(draws) == 4

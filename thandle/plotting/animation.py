@@ -32,6 +32,8 @@ from matplotlib.animation import Animation, FuncAnimation, HTMLWriter
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.colors import to_rgba
 from matplotlib.figure import Figure
+from matplotlib.image import FigureImage
+from matplotlib.transforms import IdentityTransform
 from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
 from .._kernels.animation import handle_faces, space_motion
@@ -93,6 +95,36 @@ def _padded(faces: list[np.ndarray]) -> np.ma.MaskedArray:
         data[index, : len(face)] = face
         mask[index, : len(face)] = False
     return np.ma.MaskedArray(data, mask=mask)
+
+
+class _FrameCanvas(FigureCanvasAgg):
+    """The Agg canvas of an animation's figure, kept for all its frames.
+
+    Writing a frame draws the figure (``savefig``); :class:`~matplotlib.animation.FuncAnimation`
+    also asks for a screen update (``draw_idle``) after each frame's artists change, which
+    a canvas without a screen need not honour: here it draws nothing, so every frame is
+    drawn once. Keeping one canvas keeps its renderer, with the text layouts matplotlib
+    caches for it, from one frame to the next.
+    """
+
+    def draw_idle(self, *args, **kwargs):
+        """Nothing to update on a screen: the next ``draw`` or ``savefig`` renders the figure."""
+
+
+class _Backdrop(FigureImage):
+    """A :class:`~matplotlib.image.FigureImage` that never changes.
+
+    What it hands the renderer (the image resampled to the output's pixels) is computed
+    once for each resolution it is drawn at, not again at every frame.
+    """
+
+    _made = None
+
+    def make_image(self, renderer, magnification=1.0, unsampled=False):
+        key = (renderer.dpi, renderer.get_canvas_width_height(), magnification, unsampled)
+        if self._made is None or self._made[0] != key:
+            self._made = (key, super().make_image(renderer, magnification, unsampled))
+        return self._made[1]
 
 
 def spin_funcanimation(
@@ -202,7 +234,11 @@ def _spin_funcanimation(handle: THandle, w0, duration, frames, fps, dpi, size, e
     background = np.asarray(canvas.buffer_rgba()).copy()
 
     fig = Figure(figsize=size, dpi=dpi)
-    fig.figimage(background, xo=0, yo=0, origin="upper", zorder=-1)
+    _FrameCanvas(fig)
+    backdrop = _Backdrop(fig, origin="upper", zorder=-1)  # what fig.figimage(background) adds
+    backdrop.set_data(background)
+    backdrop.set_transform(IdentityTransform())
+    fig.add_artist(backdrop)
     overlay = fig.add_axes(trace_rect, xlim=ax.get_xlim(), ylim=ax.get_ylim())
     overlay.set_axis_off()
     overlay.patch.set_alpha(0.0)
