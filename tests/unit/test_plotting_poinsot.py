@@ -77,3 +77,13 @@ def test_marked_axis_follows_the_body():
         ends = np.column_stack(marked.get_data_3d())
         direction = (ends[1] - ends[0]) / np.linalg.norm(ends[1] - ends[0])
         assert np.allclose(direction, motion.rotation[index[i]].apply([0.0, 0.0, 1.0]), atol=1e-12)
+
+
+def test_rolling_frames_are_drawn_once():
+    from thandle.plotting.animation import animation_html
+
+    anim = rolling_funcanimation([1.0, 2.0, 3.0], [0.2, 1.0, 0.6], 5.0, frames=3, dpi=20)
+    draws = []
+    anim._fig.canvas.mpl_connect("draw_event", draws.append)
+    assert animation_html(anim, alt="rolling").count("data:image/jpeg") == 3
+    assert len(draws) == 3

@@ -40,6 +40,7 @@ from .._kernels.animation import handle_faces, space_motion
 from .._validation import body_axis, choice, count, nonzero_vector3, positive_number, text
 from ..animation import SpaceMotion
 from ..bodies import THandle, check_handle
+from ._frames import FrameCanvas
 from .style import AXIS_COLORS, PALETTE
 
 __all__ = ["spin_funcanimation", "animation_html", "spin_animation"]
@@ -95,20 +96,6 @@ def _padded(faces: list[np.ndarray]) -> np.ma.MaskedArray:
         data[index, : len(face)] = face
         mask[index, : len(face)] = False
     return np.ma.MaskedArray(data, mask=mask)
-
-
-class _FrameCanvas(FigureCanvasAgg):
-    """The Agg canvas of an animation's figure, kept for all its frames.
-
-    Writing a frame draws the figure (``savefig``); :class:`~matplotlib.animation.FuncAnimation`
-    also asks for a screen update (``draw_idle``) after each frame's artists change, which
-    a canvas without a screen need not honour: here it draws nothing, so every frame is
-    drawn once. Keeping one canvas keeps its renderer, with the text layouts matplotlib
-    caches for it, from one frame to the next.
-    """
-
-    def draw_idle(self, *args, **kwargs):
-        """Nothing to update on a screen: the next ``draw`` or ``savefig`` renders the figure."""
 
 
 class _Backdrop(FigureImage):
@@ -234,7 +221,7 @@ def _spin_funcanimation(handle: THandle, w0, duration, frames, fps, dpi, size, e
     background = np.asarray(canvas.buffer_rgba()).copy()
 
     fig = Figure(figsize=size, dpi=dpi)
-    _FrameCanvas(fig)
+    FrameCanvas(fig)
     backdrop = _Backdrop(fig, origin="upper", zorder=-1)  # what fig.figimage(background) adds
     backdrop.set_data(background)
     backdrop.set_transform(IdentityTransform())

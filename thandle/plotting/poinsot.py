@@ -27,6 +27,7 @@ from .._validation import (
 from ..poinsot import check_free_motion
 from ..polhode import separatrices
 from ..stability import classify_axes
+from ._frames import FrameCanvas
 from ._marks import draw_separatrices, mark_axis_points
 from .animation import animation_html
 from .style import AXIS_COLORS, PALETTE, new_figure
@@ -300,6 +301,7 @@ def rolling_funcanimation(
     polhode_body = rotations(free, np.linspace(0.0, free.period, 300))[2]
 
     fig = Figure(figsize=figsize, dpi=dpi)
+    FrameCanvas(fig)  # each frame drawn once, with the text layouts of the last
     ax = fig.add_axes((0.0, 0.0, 1.0, 0.92), projection="3d")
     ax.set_proj_type("ortho")
     ax.view_init(elev=elev, azim=azim)
