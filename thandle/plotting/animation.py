@@ -159,7 +159,8 @@ def spin_funcanimation(
     Returns
     -------
     matplotlib.animation.FuncAnimation
-        Its figure is a plain :class:`matplotlib.figure.Figure` (not pyplot's).
+        Its figure is a plain :class:`matplotlib.figure.Figure` (not pyplot's), on an Agg
+        canvas that draws when a frame is saved (``draw_idle`` draws nothing).
 
     Examples
     --------

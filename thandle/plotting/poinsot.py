@@ -272,6 +272,8 @@ def rolling_funcanimation(
     Returns
     -------
     matplotlib.animation.FuncAnimation
+        Its figure is a plain :class:`matplotlib.figure.Figure`, on an Agg canvas that draws
+        when a frame is saved (``draw_idle`` draws nothing).
 
     Examples
     --------
