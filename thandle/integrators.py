@@ -327,63 +327,40 @@ def _splitting(moments, w0, h, chunks, order, lie):
     The flow of J_k^2 / (2 I_k) for a time tau turns the body about its axis k by
     theta = J_k tau / I_k, so q <- q (x) (sin(theta/2) e_k, cos(theta/2)), and turns the
     body-frame J about e_k by -theta.
-
-    A step is one Strang composition (flows about x1, x2, x3, x2, x1 for h/2, h/2, h, h/2,
-    h/2), or three of them for gamma1 h, gamma2 h, gamma1 h. Its last flow and the next
-    step's first are both about x1 for the same time, and a turn about x1 leaves J_1 as it
-    is: they turn by the same angle, whose sine and cosine are taken once.
     """
     i1, i2, i3 = (float(v) for v in moments)
     j1, j2, j3 = (float(v) for v in moments * w0)
     x, y, z, s = 0.0, 0.0, 0.0, 1.0
     lx, ly, lz, ls = x, y, z, s  # the Lie-group attitude, when asked for
     cos, sin = math.cos, math.sin
+    # (axis, fraction of the step) of each exact flow in one step
+    strang = ((0, 0.5), (1, 0.5), (2, 1.0), (1, 0.5), (0, 0.5))
     weights = (1.0,) if order == 2 else (_GAMMA1, _GAMMA2, _GAMMA1)
-    # each Strang composition's half-angle factors tau / 2 of its flows of h/2 and of h, and
-    # whether the sine and cosine of its first flow must be taken (all but the first's)
-    compositions = [
-        (0.5 * (0.5 * weight * h), 0.5 * (1.0 * weight * h), k > 0) for k, weight in enumerate(weights)
-    ]
-    # the sine and cosine of the first flow about x1 (angle theta/2 and theta)
-    half = compositions[0][0] * j1 / i1
-    c, r = cos(half), sin(half)
-    cj, sj = c * c - r * r, 2.0 * r * c
+    flows = [(axis, fraction * weight * h) for weight in weights for axis, fraction in strang]
     out = [(j1 / i1, j2 / i2, j3 / i3, x, y, z, s)]
     for chunk in chunks:
         for _ in range(chunk):
             if lie:
                 before = (j1 / i1, j2 / i2, j3 / i3)
-            for outer, inner, fresh in compositions:
-                if fresh:  # the step's first flow turns as the last one of the step before, the others not
-                    half = outer * j1 / i1
+            for axis, tau in flows:
+                if axis == 0:
+                    half = 0.5 * tau * j1 / i1
+                    c, r = cos(half), sin(half)
+                    cj, sj = c * c - r * r, 2.0 * r * c  # cos and sin of the whole angle
+                    j2, j3 = cj * j2 + sj * j3, cj * j3 - sj * j2
+                    x, y, z, s = s * r + c * x, c * y + r * z, c * z - r * y, c * s - r * x
+                elif axis == 1:
+                    half = 0.5 * tau * j2 / i2
                     c, r = cos(half), sin(half)
                     cj, sj = c * c - r * r, 2.0 * r * c
-                j2, j3 = cj * j2 + sj * j3, cj * j3 - sj * j2
-                x, y, z, s = s * r + c * x, c * y + r * z, c * z - r * y, c * s - r * x
-                # about x2 for h/2
-                half = outer * j2 / i2
-                c, r = cos(half), sin(half)
-                cj, sj = c * c - r * r, 2.0 * r * c
-                j3, j1 = cj * j3 + sj * j1, cj * j1 - sj * j3
-                x, y, z, s = c * x - r * z, s * r + c * y, c * z + r * x, c * s - r * y
-                # about x3 for h
-                half = inner * j3 / i3
-                c, r = cos(half), sin(half)
-                cj, sj = c * c - r * r, 2.0 * r * c
-                j1, j2 = cj * j1 + sj * j2, cj * j2 - sj * j1
-                x, y, z, s = c * x + r * y, c * y - r * x, s * r + c * z, c * s - r * z
-                # about x2 for h/2
-                half = outer * j2 / i2
-                c, r = cos(half), sin(half)
-                cj, sj = c * c - r * r, 2.0 * r * c
-                j3, j1 = cj * j3 + sj * j1, cj * j1 - sj * j3
-                x, y, z, s = c * x - r * z, s * r + c * y, c * z + r * x, c * s - r * y
-                # about x1 for h/2: c, r, cj, sj stay for the next step's first flow
-                half = outer * j1 / i1
-                c, r = cos(half), sin(half)
-                cj, sj = c * c - r * r, 2.0 * r * c
-                j2, j3 = cj * j2 + sj * j3, cj * j3 - sj * j2
-                x, y, z, s = s * r + c * x, c * y + r * z, c * z - r * y, c * s - r * x
+                    j3, j1 = cj * j3 + sj * j1, cj * j1 - sj * j3
+                    x, y, z, s = c * x - r * z, s * r + c * y, c * z + r * x, c * s - r * y
+                else:
+                    half = 0.5 * tau * j3 / i3
+                    c, r = cos(half), sin(half)
+                    cj, sj = c * c - r * r, 2.0 * r * c
+                    j1, j2 = cj * j1 + sj * j2, cj * j2 - sj * j1
+                    x, y, z, s = c * x + r * y, c * y - r * x, s * r + c * z, c * s - r * z
             if lie:
                 lx, ly, lz, ls = _exp_step(lx, ly, lz, ls, *before, j1 / i1, j2 / i2, j3 / i3, h)
         attitude = (lx, ly, lz, ls) if lie else (x, y, z, s)
