@@ -29,7 +29,12 @@ entry are in ``tests/book/test_parallel_build.py``.
      less per `make test`);
    - jupyter_client's ``LocalProvisioner``, whose ``launch_kernel`` the book's provisioner
      extends and whose ``process``, ``pid``, ``pgid`` and ``cwd`` it sets for a kernel the
-     fork server started (:func:`forked_kernel_provisioner`; ``tools/kernel_forkserver.py``);
+     fork server started (:func:`forked_kernel_provisioner`; ``tools/kernel_forkserver.py``),
+     the ``process`` being a :class:`ForkedKernel`, which does what the provisioner uses of
+     :class:`subprocess.Popen`;
+   - Python's own calls for a fork without exec, which the fork server makes:
+     :func:`keep_out_of_collections` (``gc.freeze``) and :func:`end_forked_child`
+     (``os._exit``);
    - the ``filename``, ``priority`` and ``attributes`` of the script objects in Sphinx's page
      context (:func:`script_identity`), to drop sphinx-thebe's duplicate inline script
      (``tools/book_fixes.py``).
@@ -40,6 +45,11 @@ The other tools use Sphinx's, docutils' and jupyter-cache's public APIs only.
 from __future__ import annotations
 
 import functools
+import gc
+import os
+import signal
+import subprocess
+import time
 from importlib.metadata import version
 
 #: The versions each entry was verified on (requirements.lock pins them).
@@ -157,6 +167,58 @@ def run_in_nbval_kernel(collector, code: str, timeout: float) -> tuple[list[dict
             outputs.append({"output_type": "error", "ename": content["ename"], "evalue": content["evalue"]})
             raised = "\n".join(content.get("traceback", []))
     return outputs, raised
+
+
+def keep_out_of_collections() -> None:
+    """In the fork server, before it forks: leave every object it holds out of the garbage
+    collections of its kernels (``gc.freeze``, which Python documents for a process that
+    forks without exec). The objects live as long as the kernels; without this the fill of
+    every chapter takes about 11 % longer."""
+    gc.freeze()
+
+
+def end_forked_child(status: int) -> None:
+    """End a kernel the fork server forked, with ``status``, without running the server's
+    exit handlers or flushing its buffers a second time (``os._exit``, which Python documents
+    for the child process after a fork)."""
+    os._exit(status)
+
+
+class ForkedKernel:
+    """What jupyter_client's provisioner uses of :class:`subprocess.Popen`, for a kernel that
+    is the server's child (the server reaps it): "alive" means "the pid exists"."""
+
+    stdin = stdout = stderr = None
+
+    def __init__(self, pid: int, cwd: str) -> None:
+        self.pid, self.cwd = pid, cwd
+        self.returncode: int | None = None
+
+    def poll(self) -> int | None:
+        if self.returncode is None:
+            try:
+                os.kill(self.pid, 0)
+            except ProcessLookupError:
+                self.returncode = 0
+        return self.returncode
+
+    def wait(self, timeout: float | None = None) -> int:
+        deadline = None if timeout is None else time.monotonic() + timeout
+        while self.poll() is None:
+            if deadline is not None and time.monotonic() > deadline:
+                raise subprocess.TimeoutExpired("kernel", timeout)
+            time.sleep(0.02)
+        return self.returncode
+
+    def send_signal(self, signum: int) -> None:
+        if self.poll() is None:
+            os.kill(self.pid, signum)
+
+    def terminate(self) -> None:
+        self.send_signal(signal.SIGTERM)
+
+    def kill(self) -> None:
+        self.send_signal(signal.SIGKILL)
 
 
 @functools.cache

@@ -26,7 +26,6 @@ display hooks with the running IPython shell, which must happen inside the kerne
 
 from __future__ import annotations
 
-import gc
 import json
 import os
 import signal
@@ -36,6 +35,8 @@ import sys
 import tempfile
 import time
 from pathlib import Path
+
+from compat import ForkedKernel, end_forked_child, keep_out_of_collections
 
 #: Imported by the server before it forks; each is imported by (nearly) every chapter.
 PRELOAD = (
@@ -95,10 +96,7 @@ def _serve(address: str) -> None:
     hooked = [name for name in SHELL_HOOKED if name in sys.modules]
     if hooked:
         raise RuntimeError(f"the fork server imported {hooked}, which must be imported inside a kernel")
-    # What the server holds lives as long as its kernels: left out of their collections
-    # (gc.freeze, documented for a process that forks without exec). The fill of every
-    # chapter takes about 11 % longer without it.
-    gc.freeze()
+    keep_out_of_collections()
     signal.signal(signal.SIGCHLD, lambda *_: _reap())  # kernels' CPU time counts as ours
     listener = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
     listener.bind(address)
@@ -170,44 +168,7 @@ def _become_kernel(request: dict, ready: int) -> None:
     finally:
         sys.stdout.flush()
         sys.stderr.flush()
-        os._exit(status)
-
-
-class ForkedKernel:
-    """What jupyter_client's provisioner uses of :class:`subprocess.Popen`, for a kernel that
-    is the server's child (the server reaps it): "alive" means "the pid exists"."""
-
-    stdin = stdout = stderr = None
-
-    def __init__(self, pid: int, cwd: str) -> None:
-        self.pid, self.cwd = pid, cwd
-        self.returncode: int | None = None
-
-    def poll(self) -> int | None:
-        if self.returncode is None:
-            try:
-                os.kill(self.pid, 0)
-            except ProcessLookupError:
-                self.returncode = 0
-        return self.returncode
-
-    def wait(self, timeout: float | None = None) -> int:
-        deadline = None if timeout is None else time.monotonic() + timeout
-        while self.poll() is None:
-            if deadline is not None and time.monotonic() > deadline:
-                raise subprocess.TimeoutExpired("kernel", timeout)
-            time.sleep(0.02)
-        return self.returncode
-
-    def send_signal(self, signum: int) -> None:
-        if self.poll() is None:
-            os.kill(self.pid, signum)
-
-    def terminate(self) -> None:
-        self.send_signal(signal.SIGTERM)
-
-    def kill(self) -> None:
-        self.send_signal(signal.SIGKILL)
+        end_forked_child(status)
 
 
 def forkable(argv: list[str]) -> bool:
