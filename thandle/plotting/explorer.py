@@ -36,12 +36,7 @@ from matplotlib.ticker import MaxNLocator
 
 from .._kernels import explorer_model as model_kernel
 from .._validation import count, positive_number, real_array
-from ..explorer_model import (
-    SLIDERS,
-    ExplorerViews,
-    check_spin,
-    explorer_views,  # noqa: F401 (the examples below call it)
-)
+from ..explorer_model import SLIDERS, ExplorerViews, check_spin
 from .regions import intermediate_axis_figure
 from .style import AXIS_COLORS, PALETTE, new_figure
 
@@ -99,6 +94,7 @@ def is_explorer_artist(artist) -> bool:
     --------
     >>> from thandle.plotting.style import new_figure
     >>> fig, ax = new_figure()
+    >>> from thandle.explorer_model import explorer_views
     >>> ax = draw_region_marker(ax, explorer_views(3.0, 4.0))
     >>> [is_explorer_artist(line) for line in ax.get_lines()]
     [True]
@@ -135,6 +131,7 @@ def heading(ax) -> str:
     --------
     >>> from thandle.plotting.style import new_figure
     >>> fig, ax = new_figure()
+    >>> from thandle.explorer_model import explorer_views
     >>> heading(draw_omega_view(ax, explorer_views(3.0, 4.0, axis=1)))
     'spin about x1 is stable: it wobbles, no flips'
     """
@@ -276,6 +273,7 @@ def draw_region_marker(ax, views):
     --------
     >>> from thandle.plotting.style import new_figure
     >>> fig, ax = new_figure()
+    >>> from thandle.explorer_model import explorer_views
     >>> ax = draw_region_marker(ax, explorer_views(3.0, 4.0))
     >>> [line.get_xydata()[0].tolist() for line in ax.get_lines()]
     [[3.0, 4.0]]
@@ -345,6 +343,7 @@ def region_figure(views, figsize=(6.4, 4.2), dpi=72):
 
     Examples
     --------
+    >>> from thandle.explorer_model import explorer_views
     >>> fig = region_figure(explorer_views(3.0, 4.0), figsize=(4.0, 3.0), dpi=50)
     >>> [float(x) for x in fig.axes[0].get_xlim()]
     [0.0, 10.0]
@@ -388,6 +387,7 @@ def draw_polhode_view(ax, views, mesh=True):
     --------
     >>> from thandle.plotting.style import new_figure
     >>> fig, ax = new_figure(projection="3d")
+    >>> from thandle.explorer_model import explorer_views
     >>> ax = draw_polhode_view(ax, explorer_views(3.0, 4.0))
     >>> heading(ax).splitlines()[0]
     'polhodes; current trajectory in black'
@@ -482,6 +482,7 @@ def polhode_figure(views, figsize=(4.6, 4.2), dpi=72, elev=22.0, azim=35.0):
 
     Examples
     --------
+    >>> from thandle.explorer_model import explorer_views
     >>> fig = polhode_figure(explorer_views(3.0, 4.0))
     >>> fig.axes[0].name
     '3d'
@@ -514,6 +515,7 @@ def draw_omega_view(ax, views):
     --------
     >>> from thandle.plotting.style import new_figure
     >>> fig, ax = new_figure()
+    >>> from thandle.explorer_model import explorer_views
     >>> ax = draw_omega_view(ax, explorer_views(3.0, 4.0, axis=2, epsilon=0.01))
     >>> heading(ax)
     'flips every 24.23 s (predicted 24.23 s)'
@@ -583,6 +585,7 @@ def omega_figure(views, figsize=(6.4, 3.0), dpi=72):
 
     Examples
     --------
+    >>> from thandle.explorer_model import explorer_views
     >>> fig = omega_figure(explorer_views(3.0, 4.0, axis=1))
     >>> heading(fig.axes[0])
     'spin about x1 is stable: it wobbles, no flips'
