@@ -30,7 +30,7 @@ $(ASSETS): $(STAMP) tools/fetch_assets.py
 	$(BIN)/python tools/fetch_assets.py vendor
 
 # The static explorer's constants and region map, written from thandle itself (the pages
-# that hold an explorer note these files as dependencies: tools/static_explorer.py).
+# that hold an explorer note these files as dependencies: tools/page_files.py).
 $(EXPLORER_DATA): $(STAMP) tools/write_explorer_data.py $(wildcard explorer/*.mjs thandle/*.py thandle/plotting/*.py)
 	$(BIN)/python tools/write_explorer_data.py $(dir $@)
 

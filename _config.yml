@@ -57,11 +57,9 @@ sphinx:
   local_extensions:
     compat: tools/
     book_fixes: tools/
-    static_explorer: tools/
+    page_files: tools/
     api_reference: tools/
     print_fixes: tools/
-    execution_stamps: tools/
-    answer_boxes: tools/
   extra_extensions:
     - sphinx-mathjax-offline
     - sphinx_exercise
@@ -81,7 +79,7 @@ sphinx:
     # The static explorer's modules (explorer/) and the data thandle writes for them
     # at build time (_build/explorer-data) are served from _static/ too.
     mathjax_path: mathjax/tex-chtml.js
-    # The exercises' answer boxes (answer-boxes/, tools/answer_boxes.py) too.
+    # The exercises' answer boxes (answer-boxes/, tools/page_files.py) too.
     html_static_path: [vendor, explorer, _build/explorer-data, answer-boxes]
     nb_ipywidgets_js:
       require.js: {}

@@ -1,7 +1,7 @@
 """What the exercises' answer boxes add to the pages: bytes of JavaScript and CSS, and of specs.
 
 A page with an auto-checked exercise loads the expression parser (expr-eval), the answer
-boxes' script and their style sheet (tools/answer_boxes.py); each exercise's page spec is
+boxes' script and their style sheet (tools/page_files.py); each exercise's page spec is
 inline JSON in the page. Sizes are of the built book (`make book`), as served and gzipped
 (level 9, what a server's compression would send at best). The goal: at most 150 KB of
 added JavaScript and CSS. (Whether the boxes check correctly is tested in

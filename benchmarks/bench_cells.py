@@ -1,4 +1,4 @@
-"""Per chapter kernel start, first cell ("import time") and total; the ten slowest cells.
+"""Per chapter its execution time and number of cells; the ten slowest cells.
 
 Reads ``_build/execution-times.json``, which tools/execute_chapters.py writes from
 nbclient's per-cell timing (``record_timing``: ``iopub.execute_input`` to
@@ -48,8 +48,6 @@ def run() -> dict:
         per_chapter.append(
             {
                 "chapter": name,
-                "kernel_start_s": round(info.get("kernel_start_s") or 0.0, 2),
-                "first_cell_s": round(info.get("first_cell_s") or 0.0, 2),
                 "total_s": round(info.get("total_s") or 0.0, 2),
                 "cells": len(info.get("cells", [])),
             }
@@ -65,7 +63,7 @@ def run() -> dict:
             )
     cells.sort(key=lambda row: -row["seconds"])
     return {
-        "per chapter (kernel start, first cell, total)": per_chapter,
+        "per chapter (total, cells)": per_chapter,
         "ten slowest cells": cells[:10],
         "sum of chapter execution_s": round(sum(r["total_s"] for r in per_chapter), 2),
     }

@@ -6,7 +6,7 @@ expressions written in the answer box's syntax), the tolerances, and, for
 expressions, random values of the symbols at which the box compares the reader's
 expression with the book's. The book's build (``tools/execute_chapters.py``) sets
 ``THANDLE_PAGE_EXERCISES=1`` in the chapters' kernels; the checker then displays the
-spec as a hidden HTML element, and ``tools/answer_boxes.py`` puts the answer box there.
+spec as a hidden HTML element, and ``tools/page_files.py`` puts the answer box there.
 Elsewhere (a live notebook, nbval, a script) nothing is displayed.
 
 The answer box's syntax is that of the expression parser it uses (expr-eval): ``^``
@@ -44,7 +44,7 @@ from sympy.printing.str import StrPrinter
 
 #: Set to "1" in the kernels of the book's build: the checkers then display their page spec.
 PAGE_ENV = "THANDLE_PAGE_EXERCISES"
-#: The class of the hidden element that carries a spec (tools/answer_boxes.py looks for it),
+#: The class of the hidden element that carries a spec (tools/page_files.py looks for it),
 #: and the key of the output's metadata (tools/nbval_reuse.py leaves such outputs out of
 #: the text it compares, as nbval's own run of a chapter displays no spec).
 SPEC_CLASS = "thandle-exercise-spec"

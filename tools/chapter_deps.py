@@ -1,22 +1,12 @@
 """What each chapter's results depend on: the modules of ``thandle`` it imported when it ran.
 
-The execution cache (jupyter-cache) knows only a notebook's code, so a change to the
-package must invalidate the chapters whose results it can change, and only those. When
-``tools/execute_chapters.py`` executes a chapter, it runs :data:`PROBE` in the kernel after
-the last cell: the names of the ``thandle`` modules the kernel has imported, directly or
-through other modules. The chapter depends on those modules' sources, on the data files of
-their packages (:func:`package_data`, such as ``thandle/errata/slips.toml`` for the
-modules of ``thandle.errata``) and on the environment files (``requirements.lock``,
-``pyproject.toml``: a new pinned package re-executes every chapter). The executor keeps
-the list and its hash (:func:`dependency_hash`) in ``_build/.chapter-deps.json``; a
-chapter is stale when the hash of its recorded dependencies is no longer the recorded one.
-
-A change that makes a chapter import a module it did not import before is a change of the
-chapter or of a module it imported, so it is seen; the new list is recorded with the new run.
-
-Run as a script it prints each chapter's recorded dependencies::
-
-    .venv/bin/python tools/chapter_deps.py
+jupyter-cache keys a run by the notebook's code alone. After a chapter's last cell the fill
+runs :data:`PROBE`, the ``thandle`` modules the kernel imported; the chapter depends on their
+sources, on their packages' data files (:func:`package_data`, e.g. ``thandle/errata/slips.toml``)
+and on the environment files, and is stale when their hash (:func:`dependency_hash`) differs
+from the one recorded in ``_build/.chapter-deps.json``. A new import is a change of the chapter
+or of a module it imported, so it is seen. ``.venv/bin/python tools/chapter_deps.py`` prints
+each chapter's recorded dependencies.
 """
 
 from __future__ import annotations
@@ -48,12 +38,8 @@ def module_file(name: str, root: Path = ROOT) -> Path | None:
 
 
 def package_data(module: Path) -> list[Path]:
-    """The data files of the package folder that holds the source file ``module``.
-
-    Every file in that folder, or in a folder below it that is not a package itself, that
-    is not Python source or bytecode. A module may read any of them, so each is part of
-    the module's source for the cache.
-    """
+    """The files of the package folder of the source file ``module`` (and of its folders that
+    are not packages) that are not Python: a module may read any of them."""
     found = []
     for folder, subfolders, files in os.walk(module.parent):
         here = Path(folder)
@@ -91,11 +77,8 @@ def record(modules: Iterable[str], root: Path = ROOT) -> dict:
 
 
 def is_current(recorded: dict | None, root: Path = ROOT) -> bool:
-    """True when the recorded dependencies of a chapter hash as they did when it ran.
-
-    Never for a record without a hash: one of its modules had no source file here when the
-    chapter ran (the kernel imported it from elsewhere), so nothing can tell a change.
-    """
+    """True when the recorded dependencies of a chapter hash as they did when it ran; never
+    for a record without a hash (a module came from elsewhere: nothing can tell a change)."""
     return (
         bool(recorded)
         and recorded["hash"] is not None

@@ -1,26 +1,17 @@
 """Fill the book's execution cache with every stale chapter, several at a time.
 
-`make book` runs this before Sphinx. It executes each stale chapter as myst-nb's
-``execute_notebooks: cache`` mode would (nbclient, working directory the notebook's
-folder, the ``timeout`` and ``allow_errors`` of ``_config.yml``, the notebook's kernel)
-and stores the result as myst-nb does (jupyter-cache's ``cache_notebook_bundle`` under the
-notebook's project record), so that Sphinx finds every chapter cached and executes none
-(it is not allowed to: see ``tools/kernel_forkserver.py``). The differences: ``--jobs``
-chapters run at a time, their kernels are forked from a server that has imported the
-libraries (``--no-fork``: started from nothing), and what a cell printed is stored as one
-chunk per stream (:func:`merge_stream_chunks`).
+`make book` runs this before Sphinx, which then executes no chapter (docs/architecture.md,
+"How a chapter becomes a page"). A chapter runs as myst-nb's cache mode would run it
+(nbclient in the notebook's folder, with ``_config.yml``'s timeout and ``allow_errors``) and
+is stored as myst-nb stores it (jupyter-cache), its printed text joined into one output per
+stream (:func:`merge_stream_chunks`). It is stale when the cache has no run of its source
+or when what its last run imported changed (``tools/chapter_deps.py``). Kernels are forked
+from a warm server (``tools/kernel_forkserver.py``; ``--no-fork``: started from nothing).
 
-A chapter is stale when the cache holds no run of its source or when what its last run
-imported changed (``tools/chapter_deps.py``: the ``thandle`` modules the kernel had imported,
-their packages' data files, the environment files); the records are kept in
-``_build/.chapter-deps.json``. For each executed chapter ``_build/.chapter-stamps/<chapter>.stamp``
-is rewritten, which ``tools/execution_stamps.py`` declares a dependency of the page, so
-Sphinx re-reads exactly the re-executed pages.
-
-Also written: one line per execution in ``_build/executions.log`` (``make test`` counts them)
-and per-cell times in ``_build/execution-times.json`` (``make bench`` lists the slowest).
-A failing cell prints the cell and traceback and makes the command exit 1; the other
-chapters still run.
+Written beside the cache, under ``_build``: the dependency records, a stamp per executed
+chapter (``tools/page_files.py``), one line per execution in ``executions.log``
+(``make test`` counts them) and per-cell times in ``execution-times.json`` (``make bench``).
+A failing cell prints its traceback and makes the command exit 1; the other chapters run.
 """
 
 from __future__ import annotations
@@ -45,11 +36,13 @@ DEPS_FILE = BUILD / ".chapter-deps.json"
 STAMPS = BUILD / ".chapter-stamps"
 EXECUTIONS_LOG = BUILD / "executions.log"
 TIMES_FILE = BUILD / "execution-times.json"
-#: Entries of SymPy's cache in the book's kernels (SymPy's default is 1000; its documented
-#: ``SYMPY_CACHE_SIZE``). The symbolic chapters revisit more subexpressions than that.
+#: SymPy's cache in the book's kernels (its documented ``SYMPY_CACHE_SIZE``; the default,
+#: 1000, is too small for the symbolic chapters).
 SYMPY_CACHE_SIZE = 100_000
-#: Set in the book's kernels (thandle._page_checks.PAGE_ENV): the checkers display their page spec.
-PAGE_EXERCISES = "THANDLE_PAGE_EXERCISES"
+#: A kernel can die before its first reply when another process took a port jupyter_client
+#: picked for it; the chapter then runs once more, with new ports, before it counts as failed.
+KERNEL_START_FAILED = "Kernel died before replying to kernel_info"
+KERNEL_START_ATTEMPTS = 2
 
 
 def log_execution(chapter: str, by: str, log: Path = EXECUTIONS_LOG) -> None:
@@ -59,15 +52,11 @@ def log_execution(chapter: str, by: str, log: Path = EXECUTIONS_LOG) -> None:
         handle.write(f"{dt.datetime.now(dt.UTC).isoformat(timespec='seconds')} {by} {chapter}\n")
 
 
-def stamp_path(chapter: str) -> Path:
-    return STAMPS / (Path(chapter).stem + ".stamp")
-
-
 def book_config(root: Path = ROOT) -> dict:
+    """The execution settings of ``_config.yml``, with Jupyter Book's defaults."""
     import yaml
 
-    config = yaml.safe_load((root / "_config.yml").read_text(encoding="utf-8")) or {}
-    execute = config.get("execute", {}) or {}
+    execute = (yaml.safe_load((root / "_config.yml").read_text(encoding="utf-8")) or {}).get("execute") or {}
     return {
         "mode": execute.get("execute_notebooks", "auto"),
         "cache": root / execute.get("cache", "_build/.jupyter_cache"),
@@ -77,42 +66,34 @@ def book_config(root: Path = ROOT) -> dict:
     }
 
 
-def _seconds(start: str, end: str) -> float:
-    parse = dt.datetime.fromisoformat
-    return (parse(end.replace("Z", "+00:00")) - parse(start.replace("Z", "+00:00"))).total_seconds()
-
-
 def cell_times(notebook) -> list[dict]:
-    """Per code cell: index, first line and seconds between execute_input and reply."""
+    """Per code cell: index, first line and seconds from execute_input to the reply; the
+    timing is taken out of the cells' metadata (myst-nb stores none)."""
     rows = []
     for index, cell in enumerate(notebook.cells):
-        timing = cell.get("metadata", {}).get("execution", {})
-        if cell.cell_type == "code" and "iopub.execute_input" in timing and "shell.execute_reply" in timing:
-            first = next((line for line in cell.source.splitlines() if line.strip()), "")
-            rows.append(
-                {
-                    "cell": index,
-                    "id": cell.get("id", ""),
-                    "first_line": first[:60],
-                    "seconds": _seconds(timing["iopub.execute_input"], timing["shell.execute_reply"]),
-                    "started": timing["iopub.execute_input"],
-                }
+        timing = cell.get("metadata", {}).pop("execution", {})
+        if cell.cell_type == "code" and {"iopub.execute_input", "shell.execute_reply"} <= timing.keys():
+            start, end = (
+                dt.datetime.fromisoformat(timing[k]) for k in ("iopub.execute_input", "shell.execute_reply")
             )
+            first = next((line for line in cell.source.splitlines() if line.strip()), "")
+            rows.append({"cell": index, "first_line": first[:60], "seconds": (end - start).total_seconds()})
     return rows
 
 
 def merge_stream_chunks(notebook) -> None:
     """Join each run of stream outputs into one output per stream, its text as sent.
 
-    A kernel sends what a cell prints in chunks whose boundaries depend on timing: a
-    print's text and its newline can arrive as two. myst-nb's ``nb_merge_streams`` strips
-    the end of each chunk and adds a newline (executablebooks/MyST-NB#690), so a boundary
-    inside a line became a line break on the page in one build and not in the next. Joined
-    here, each stream reaches myst-nb as one chunk. Outputs between the runs keep their place.
+    A kernel sends printed text in chunks whose boundaries depend on timing, and myst-nb's
+    ``nb_merge_streams`` ends every chunk with a newline (executablebooks/MyST-NB#690): a
+    boundary inside a line became a line break on the page in one build and not the next.
+    Outputs between the runs keep their place.
     """
     for cell in notebook.cells:
+        if "outputs" not in cell:
+            continue
         merged, run = [], {}
-        for output in cell.get("outputs", []):
+        for output in cell["outputs"]:
             if output.get("output_type") != "stream":
                 merged.append(output)
                 run = {}
@@ -121,34 +102,25 @@ def merge_stream_chunks(notebook) -> None:
             else:
                 run[output.get("name")] = output
                 merged.append(output)
-        if "outputs" in cell:
-            cell["outputs"] = merged
-
-
-#: A kernel can die before its first reply when another process took one of the ports
-#: jupyter_client picked for it (between picking and binding: "Address already in use");
-#: the chapter is then executed again, with new ports, before it counts as failed.
-KERNEL_START_FAILED = "Kernel died before replying to kernel_info"
-KERNEL_START_ATTEMPTS = 2
+        cell["outputs"] = merged
 
 
 def _start_worker() -> None:
-    """Pool initializer: this worker's kernels display the exercises' page specs (the
-    checkers of thandle.exercises write them for the answer boxes of the static pages). Set
-    in the worker, so that a process that calls :func:`main`, such as a test, keeps its own
-    environment."""
-    os.environ[PAGE_EXERCISES] = "1"
+    """Pool initializer: this worker's kernels display the exercises' page specs (for the
+    answer boxes, ``thandle/_page_checks.py``); set here, so a caller keeps its environment."""
+    os.environ["THANDLE_PAGE_EXERCISES"] = "1"
 
 
 def execute_one(path: str, cwd: str, timeout, allow_errors: bool) -> dict:
-    """Worker: execute one notebook with nbclient, as myst-nb's cache mode does."""
+    """Worker: execute one notebook with nbclient, then :data:`~chapter_deps.PROBE` for the
+    modules it imported; the notebook is None when a cell failed (``error`` says why)."""
     import nbformat
     from nbclient import NotebookClient
 
     for _attempt in range(KERNEL_START_ATTEMPTS):
         notebook = nbformat.read(path, as_version=4)
         notebook.cells.append(nbformat.v4.new_code_cell(PROBE))
-        started, began = time.perf_counter(), dt.datetime.now(dt.UTC).isoformat()
+        started, error = time.perf_counter(), None
         client = NotebookClient(
             notebook,
             timeout=timeout,
@@ -158,7 +130,6 @@ def execute_one(path: str, cwd: str, timeout, allow_errors: bool) -> dict:
         )
         try:
             client.execute()
-            error = None
         except Exception as failure:  # nbclient's CellExecutionError names the cell and its traceback
             error = f"{type(failure).__name__}: {failure}"
         if error is None or KERNEL_START_FAILED not in error:
@@ -166,33 +137,21 @@ def execute_one(path: str, cwd: str, timeout, allow_errors: bool) -> dict:
     seconds = time.perf_counter() - started
     probe = notebook.cells.pop()
     said = "".join(o.get("text", "") for o in probe.get("outputs", []) if o.get("name") == "stdout")
-    modules = json.loads(said) if error is None else []
     cells = cell_times(notebook)
-    for cell in notebook.cells:  # myst-nb records no timing
-        cell.get("metadata", {}).pop("execution", None)
     merge_stream_chunks(notebook)
-    first = (
-        {"kernel_start_s": _seconds(began, cells[0]["started"]), "first_cell_s": cells[0]["seconds"]}
-        if cells
-        else {}
-    )
     return {
         "notebook": None if error else notebook,
         "seconds": seconds,
         "error": error,
         "cells": cells,
-        "modules": modules,
-    } | first
+        "modules": [] if error else json.loads(said),
+    }
 
 
 def expected_cost(path: Path, times: dict) -> tuple[bool, float]:
-    """Sort key of the fill, the largest first, so that the workers finish together: a
-    chapter's last recorded time (seconds), else the length of its code (characters).
-
-    A cold build has no recorded times; then the chapter with the most code usually runs
-    longest, and the one that ran last in the table of contents would otherwise keep a
-    single worker busy at the end. A chapter without a time goes before those with one.
-    """
+    """Sort key of the fill, the largest first, so that the workers finish together: the
+    chapter's last recorded time (s), else the length of its code (characters), which in a
+    cold build puts the longest chapters first. A chapter without a time goes first."""
     recorded = times.get(str(path.relative_to(ROOT)), {}).get("total_s")
     if recorded is not None:
         return False, recorded
@@ -217,8 +176,7 @@ def main(argv: list[str] | None = None) -> int:
     from kernel_forkserver import ForkServer, use_forked_kernels
 
     use_forked_kernels()
-    # The server imports the libraries while the stale chapters are found.
-    server = ForkServer() if args.fork else None
+    server = ForkServer() if args.fork else None  # it imports the libraries meanwhile
     try:
         return _fill(args, config, server)
     finally:
@@ -227,25 +185,20 @@ def main(argv: list[str] | None = None) -> int:
 
 
 def _stale(chapters, records, cache, force) -> list[Path]:
+    """The chapters without a current cached run; a run that is no longer current is dropped."""
     import nbformat
 
     stale = []
     for path in chapters:
-        chapter = str(path.relative_to(ROOT))
+        chapter, previous = str(path.relative_to(ROOT)), records.get(str(path.relative_to(ROOT)))
         try:
             cached = cache.match_cache_notebook(nbformat.read(str(path), as_version=4))
         except KeyError:
             cached = None
-        if cached is not None and (force or not is_current(records.get(chapter))):
-            previous = records.get(chapter)
-            if force:
-                why = "forced"
-            elif previous is None:
-                why = "no record"
-            elif previous["hash"] is None:
+        if cached is not None and (force or not is_current(previous)):
+            why = "forced" if force else "no record" if previous is None else "dependencies changed"
+            if not force and previous is not None and previous["hash"] is None:
                 why = "a module came from elsewhere"
-            else:
-                why = "dependencies changed"
             print(f"execute_chapters: dropping the cached {chapter} ({why})")
             cache.remove_cache(cached.pk)
             cached = None
@@ -256,42 +209,40 @@ def _stale(chapters, records, cache, force) -> list[Path]:
 
 def _fill(args, config: dict, server) -> int:
     """Execute and cache the stale chapters of ``args``."""
-    chapters = [Path(c).resolve() for c in args.chapters] or toc_notebooks()
-    records = json.loads(DEPS_FILE.read_text()) if DEPS_FILE.is_file() else {}
-    # (records of chapters that are gone, and of an older format, are dropped)
-    records = {
-        chapter: r
-        for chapter, r in records.items()
-        if isinstance(r, dict) and "data" in r and (ROOT / chapter).is_file()
-    }
     from jupyter_cache import get_cache
     from jupyter_cache.base import CacheBundleIn
 
+    chapters = [Path(c).resolve() for c in args.chapters] or toc_notebooks()
+    records = json.loads(DEPS_FILE.read_text()) if DEPS_FILE.is_file() else {}
+    # records of chapters that are gone, or of an older format, are dropped
+    records = {
+        c: r for c, r in records.items() if isinstance(r, dict) and "data" in r and (ROOT / c).is_file()
+    }
     cache = get_cache(str(config["cache"]))
     stale = _stale(chapters, records, cache, args.force)
     print(
-        f"execute_chapters: {len(chapters) - len(stale)} chapters cached,"
-        f" {len(stale)} to execute, {args.jobs} at a time"
+        f"execute_chapters: {len(chapters) - len(stale)} chapters cached, {len(stale)} to execute,"
+        f" {args.jobs} at a time"
     )
     times = json.loads(TIMES_FILE.read_text()) if TIMES_FILE.is_file() else {}
-    failures = []
-    start = time.perf_counter()
     stale.sort(key=lambda p: expected_cost(p, times), reverse=True)
+    failures, start = [], time.perf_counter()
     if stale and server is not None:
         server.wait_ready()  # before the pool forks: the workers inherit its address
-    workers = max(1, min(args.jobs, len(stale)))
-    with ProcessPoolExecutor(max_workers=workers, initializer=_start_worker) as pool:
+    with ProcessPoolExecutor(
+        max_workers=max(1, min(args.jobs, len(stale))), initializer=_start_worker
+    ) as pool:
         futures = {
             pool.submit(execute_one, str(p), str(p.parent), config["timeout"], config["allow_errors"]): p
             for p in stale
         }
         for future in as_completed(futures):
-            path = futures[future]
+            path, outcome = futures[future], future.result()
             chapter = str(path.relative_to(ROOT))
-            outcome = future.result()
             log_execution(chapter, "book")
             if outcome["error"]:
                 failures.append(chapter)
+                records.pop(chapter, None)  # so that it runs again next time
                 print(f"\nexecute_chapters: executing {chapter} failed:\n{outcome['error']}", file=sys.stderr)
                 continue
             stage = cache.add_nb_to_project(str(path))
@@ -299,21 +250,17 @@ def _fill(args, config: dict, server) -> int:
                 outcome["notebook"], stage.uri, data={"execution_seconds": outcome["seconds"]}
             )
             cache.cache_notebook_bundle(bundle, check_validity=False, overwrite=True)
-            stamp = stamp_path(chapter)
-            stamp.parent.mkdir(parents=True, exist_ok=True)
             records[chapter] = record(outcome["modules"])
+            stamp = STAMPS / (path.stem + ".stamp")
+            stamp.parent.mkdir(parents=True, exist_ok=True)
             stamp.write_text(f"{dt.datetime.now(dt.UTC).isoformat()} {records[chapter]['hash']}\n")
-            times[chapter] = {k: outcome.get(k) for k in ("cells", "kernel_start_s", "first_cell_s")}
-            times[chapter]["total_s"] = outcome["seconds"]
+            times[chapter] = {"cells": outcome["cells"], "total_s": outcome["seconds"]}
             print(f"execute_chapters: {chapter:42s} {outcome['seconds']:6.1f} s", flush=True)
     if stale:
         print(
             f"execute_chapters: {len(stale) - len(failures)} executed in {time.perf_counter() - start:.1f} s"
         )
         TIMES_FILE.write_text(json.dumps(times, indent=1))
-    # A failed chapter keeps no record, so it runs again next time.
-    for chapter in failures:
-        records.pop(chapter, None)
     DEPS_FILE.parent.mkdir(parents=True, exist_ok=True)
     DEPS_FILE.write_text(json.dumps(records, indent=1, sort_keys=True))
     if failures:

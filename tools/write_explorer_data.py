@@ -12,7 +12,7 @@ comes from here, computed by the package when the book is built:
   :func:`thandle.plotting.explorer.region_background` (the live explorer's own map);
 - ``thandle-explorer-classic.js``: the same three modules joined into one classic script,
   for a book opened from disk: browsers refuse ES modules on ``file://`` pages, and the
-  page loads this copy when the module did not run (tools/static_explorer.py);
+  page loads this copy when the module did not run (tools/page_files.py);
 - ``thandle-flip3d.js``: the 3D view of the tumbling handle (explorer/thandle-flip3d.mjs)
   joined with the model and the data the same way, always loaded as a classic script;
 - ``thandle-flip3d-still.png``: the book's handle at t = 0, the first frame of

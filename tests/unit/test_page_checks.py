@@ -22,8 +22,8 @@ from thandle import exercises
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "tools"))
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "tests" / "book"))  # nbval_reuse
 
-import answer_boxes  # noqa: E402
 import nbval_reuse  # noqa: E402
+import page_files  # noqa: E402
 
 t = sp.Symbol("t")
 m, g, ell, k = sp.symbols("m g ell k", positive=True)
@@ -172,14 +172,14 @@ def _cell_with_spec():
 
 def test_the_pdf_has_no_answer_box_and_the_html_puts_it_after_the_message():
     doctree, output = _cell_with_spec()
-    answer_boxes._place_specs(_App("latex"), doctree, "chapter")
+    page_files._place_specs(_App("latex"), doctree, "chapter")
     assert pc.SPEC_CLASS not in doctree.astext()
     assert "no answer yet" in doctree.astext()
     doctree, output = _cell_with_spec()
-    answer_boxes._place_specs(_App("html"), doctree, "chapter")
+    page_files._place_specs(_App("html"), doctree, "chapter")
     assert isinstance(output.children[0], nodes.literal_block)
     assert pc.SPEC_CLASS in output.children[-1].astext()
 
 
 def test_the_extension_and_the_package_agree_on_names():
-    assert answer_boxes.PAGE_ENV == pc.PAGE_ENV and answer_boxes.SPEC_CLASS == pc.SPEC_CLASS
+    assert page_files.PAGE_ENV == pc.PAGE_ENV and page_files.SPEC_CLASS == pc.SPEC_CLASS
