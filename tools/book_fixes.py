@@ -1,33 +1,22 @@
-"""Local Sphinx extension: small fixes so the built pages load cleanly offline.
+"""Local Sphinx extension: small fixes so the built pages load cleanly offline, and build fast.
 
-- sphinx-thebe 0.3 registers its inline configuration script twice under Jupyter
-  Book 1, which makes the browser report "Identifier 'THEBE_JS_URL' has already been
-  declared"; the duplicate is dropped from every page.
-- pydata-sphinx-theme logs "Got invalid theme mode" on every page unless a default
-  colour mode is set; the book uses the reader's system preference ("auto").
-- A chapter that builds a live ipywidgets explorer hides its output in the static page
-  (cell tag ``remove-output``: a slider without a kernel would be a dead control), but
-  myst-nb still embeds the widget state and the widget manager. On a page that shows
-  no widget view they do nothing except fetch the manager's fonts, so they are dropped.
+- sphinx-thebe 0.3 registers its inline configuration script twice under Jupyter Book 1
+  (the browser reports "Identifier 'THEBE_JS_URL' has already been declared"): the
+  duplicate is dropped. pydata-sphinx-theme logs "Got invalid theme mode" unless a default
+  colour mode is set: the book uses the reader's ("auto").
+- A live ipywidgets explorer's output is hidden in the static page (``remove-output``: a
+  slider without a kernel would be a dead control), but myst-nb still embeds the widget
+  state and manager; on a page that shows no widget view they are dropped.
 - The repository, Binder and live-code buttons are shown only when ``repository.url`` of
-  ``_config.yml`` names the book's repository (:func:`_repository_buttons`): without it
-  they would lead nowhere. Jupyter Book refuses a repository button without a URL, so the
-  configuration keeps it off and this turns it on.
-- myst-parser's ``eval-rst`` block (every API page is one) parses into a scratch
-  document and moves the top-level nodes over, but the nodes below them still name the
-  scratch document as theirs, so each pickled doctree carried a second copy of the page
-  (the API doctrees were about three times their size, and Sphinx unpickles each several
-  times). :func:`_adopt_stray_nodes` sets every node's ``document`` (docutils' public
-  attribute) to the page's own.
-- Sphinx never deletes the page of a chapter that was removed or renamed: the old HTML
-  stayed in ``_build/html`` and still answered links and searches of the site.
-  :func:`_remove_stale_pages` deletes, in every folder that holds pages, each ``.html``
-  that no source document of the book writes.
-- Python's garbage collector: a build makes millions of small objects that live until it
-  ends (doctrees, the environment), and with the default thresholds the collector walks
-  them again and again. :data:`GC_THRESHOLDS` (``gc.set_threshold``, set when Sphinx loads
-  the extensions, before it starts its parallel workers) lets the youngest generation grow
-  to 100,000 objects first: the book's Sphinx step took 21.5 s instead of 27.2 s.
+  ``_config.yml`` is set (:func:`_repository_buttons`): without it they would lead nowhere.
+- myst-parser's ``eval-rst`` block (every API page is one) leaves the nodes below its
+  top-level ones pointing at a scratch document, so each pickled doctree carried a second
+  copy of the page: :func:`_adopt_stray_nodes` sets every node's ``document`` to the page's.
+- Sphinx never deletes the page of a removed or renamed chapter: :func:`_remove_stale_pages`
+  deletes each ``.html`` that no source document of the book writes.
+- :data:`GC_THRESHOLDS` (``gc.set_threshold``, before Sphinx starts its workers): a build
+  makes millions of objects that live until it ends, which the default thresholds of the
+  garbage collector walk again and again (the book's Sphinx step: 21.5 s instead of 27.2 s).
 """
 
 from __future__ import annotations

@@ -1,27 +1,16 @@
 """Local Sphinx extension: the printed book (``make pdf``) and the link to it.
 
-- Animations in the PDF. A chapter shows an animation as a self-contained piece of HTML
-  (matplotlib's ``to_jshtml``, made offline by :func:`thandle.animation.animation_html`),
-  which the LaTeX writer cannot print. For the LaTeX builder, myst-nb is told to pick
-  the cell's ``text/html`` output (``nb_mime_priority_overrides`` in ``_config.yml``),
-  and this extension then replaces each such animation by its first frame (decoded from
-  the HTML and written next to the ``.tex`` file) and a sentence: the animation's own
-  alt text, which says in words what it shows, and that it plays in the HTML book.
-  Any other HTML output of a cell (an interactive element) is replaced by a sentence
-  saying that it runs in the HTML pages and in the live notebook.
-- The 3D view of the tumbling handle (a ``<div class="thandle-flip3d">`` in the prose,
-  which the LaTeX writer would skip): printed as its still first frame,
-  ``thandle-flip3d-still.png`` from tools/write_explorer_data.py, with a description.
-- Classic math fonts in the PDF (see :func:`_classic_math`); sphinx-jupyterbook-latex's
-  class loads ``bbm``, which Debian ships only in texlive-fonts-extra: a stand-in,
-  ``tools/latex/bbm.sty``, is copied next to the ``.tex``.
-- The download button. Every HTML page's download menu (sphinx-book-theme) gets an
-  entry for the whole book as a PDF, ``thandle-book.pdf`` at the top of the built site,
-  when ``make pdf`` has built it (``_build/latex/thandle-book.pdf``; make pdf also copies
-  it into the site). Whether it exists goes into ``html_context``, so the HTML pages are
-  all rewritten when it appears or goes. ``make test`` builds the PDF while the tests
-  run, after the HTML, and says so with ``THANDLE_PDF_COMING=1``: the pages then link
-  the PDF that is on its way (the tests that need it wait for it).
+- Animations: for the LaTeX builder myst-nb picks a cell's ``text/html`` output
+  (``nb_mime_priority_overrides`` in ``_config.yml``); an animation (matplotlib's jshtml) is
+  printed as its first frame with its alt text and a note that it plays in the HTML book, any
+  other HTML output of a cell as a note that it runs in the HTML pages and the live notebook.
+- The 3D view of the tumbling handle (``<div class="thandle-flip3d">`` in the prose) is
+  printed as ``thandle-flip3d-still.png`` (tools/write_explorer_data.py) with a description.
+- Classic math fonts (:func:`_classic_math`), and ``tools/latex/bbm.sty``, a stand-in for the
+  ``bbm`` package that Debian ships only in texlive-fonts-extra.
+- The download button: every HTML page's download menu links ``thandle-book.pdf`` at the top
+  of the site once ``make pdf`` has built it, or while ``make test`` builds it beside the
+  tests (``THANDLE_PDF_COMING=1``).
 """
 
 from __future__ import annotations

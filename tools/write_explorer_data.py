@@ -1,26 +1,19 @@
 """Write the static explorer's data, from thandle itself, for `make book`.
 
-The no-kernel explorer of the explorer chapter (explorer/thandle-explorer-*.mjs) computes
-its views in the page, from the formulas of thandle. What it must not type in by hand
-comes from here, computed by the package when the book is built:
+The no-kernel explorer (explorer/*.mjs) computes its views in the page from the formulas of
+thandle; what it must not type in by hand is written here by the package, into a folder that
+_config.yml's ``html_static_path`` serves from ``_static/``:
 
-- ``thandle-explorer-data.mjs``: :func:`thandle.explorer_model.model_constants` (the slider
-  ranges, the material, its density, the unit of the radius slider, the tolerance for
-  equal moments ...), the book's axis colours, and where the region map's axes sit in
-  its image;
-- ``thandle-explorer-map.png``: the (a, b) region map without a marker, rendered by
+- ``thandle-explorer-data.mjs``: :func:`thandle.explorer_model.model_constants`, the book's
+  axis colours, and where the region map's axes sit in its image;
+- ``thandle-explorer-map.png``: the (a, b) region map of
   :func:`thandle.plotting.explorer.region_background` (the live explorer's own map);
-- ``thandle-explorer-classic.js``: the same three modules joined into one classic script,
-  for a book opened from disk: browsers refuse ES modules on ``file://`` pages, and the
-  page loads this copy when the module did not run (tools/page_files.py);
-- ``thandle-flip3d.js``: the 3D view of the tumbling handle (explorer/thandle-flip3d.mjs)
-  joined with the model and the data the same way, always loaded as a classic script;
+- ``thandle-explorer-classic.js`` and ``thandle-flip3d.js``: the explorer and the 3D view of
+  the tumbling handle, each joined with the model and the data into one classic script, which
+  runs in a book opened from disk too (browsers refuse ES modules on ``file://`` pages);
 - ``thandle-flip3d-still.png``: the book's handle at t = 0, the first frame of
-  :func:`thandle.plotting.animation.spin_funcanimation`, which the 3D view shows where
-  WebGL is missing and the PDF prints in its place (tools/print_fixes.py).
-
-The folder is one of the book's ``html_static_path`` entries (see _config.yml), so both
-files are served from ``_static/`` next to the JavaScript modules.
+  :func:`thandle.plotting.animation.spin_funcanimation`, which the 3D view shows without WebGL
+  and the PDF prints in its place.
 
 Usage: ``.venv/bin/python tools/write_explorer_data.py _build/explorer-data``
 """
