@@ -87,28 +87,11 @@ def is_current(recorded: dict | None, root: Path = ROOT) -> bool:
 
 
 def toc_notebooks(root: Path = ROOT) -> list[Path]:
-    """The .ipynb files the book's ``_toc.yml`` lists, in order."""
-    import yaml
+    """The .ipynb files the book's ``_toc.yml`` lists, in order (sphinx-external-toc's parser)."""
+    from sphinx_external_toc.parsing import parse_toc_yaml
 
-    toc = yaml.safe_load((root / "_toc.yml").read_text(encoding="utf-8"))
-    files: list[str] = []
-
-    def walk(node) -> None:
-        if isinstance(node, dict):
-            files.extend(node[key] for key in ("root", "file") if isinstance(node.get(key), str))
-            node = list(node.values())
-        if isinstance(node, list):
-            for item in node:
-                walk(item)
-
-    walk(toc)
-    notebooks = []
-    for name in files:
-        path = root / name
-        path = path if path.suffix else path.with_suffix(".ipynb")
-        if path.suffix == ".ipynb" and path.is_file() and path not in notebooks:
-            notebooks.append(path)
-    return notebooks
+    paths = (root / (docname + ".ipynb") for docname in parse_toc_yaml(root / "_toc.yml"))
+    return [path for path in paths if path.is_file()]
 
 
 if __name__ == "__main__":
