@@ -16,7 +16,7 @@ BUILD_JOBS ?= $(shell expr $(JOBS) + 1)
 # even where the environment asks it not to, so that no process compiles them again.
 unexport PYTHONDONTWRITEBYTECODE
 
-.PHONY: book check lint pdf test lab explorer bench compare binder-check clean venv
+.PHONY: book fill check lint pdf test lab explorer bench compare binder-check clean venv
 
 venv: $(STAMP)
 
@@ -48,11 +48,16 @@ SPHINX_ENV := PYTHONPATH=$(CURDIR)/tools$(if $(PYTHONPATH),:$(PYTHONPATH)) JUPYT
 # The book. tools/execute_chapters.py executes every stale chapter ($(BUILD_JOBS) at a time)
 # into the execution cache (_build/.jupyter_cache); a chapter is stale when its source, a
 # thandle module it imports or a data file of that module's package changed
-# (tools/chapter_deps.py). Then Sphinx reads and writes the pages with $(BUILD_JOBS) processes.
-book: $(STAMP) $(ASSETS) $(EXPLORER_DATA) conf.py
-	$(BIN)/python tools/execute_chapters.py --jobs $(BUILD_JOBS)
+# (tools/chapter_deps.py). The explorer's data is written meanwhile, on the core that the fill
+# leaves idle while its kernel server imports the libraries. Then Sphinx reads and writes the
+# pages with $(BUILD_JOBS) processes.
+book: $(STAMP) $(ASSETS) conf.py
+	@$(MAKE) --no-print-directory -j2 fill $(EXPLORER_DATA)
 	$(SPHINX_ENV) $(BIN)/sphinx-build -b html -j $(BUILD_JOBS) -W --keep-going -q -d _build/.doctrees . $(HTML)
 	@echo "The book: $(CURDIR)/$(HTML)/index.html"
+
+fill: $(STAMP)
+	$(BIN)/python tools/execute_chapters.py --jobs $(BUILD_JOBS)
 
 # The whole book as one PDF (Jupyter Book's LaTeX builder, XeLaTeX; needs Debian's TeX
 # Live, see README), strict like the HTML, with its own output and doctree folders
