@@ -1,43 +1,30 @@
 """Local Sphinx extension: every place where the build goes past a library's public API.
 
-Each entry fixes a wrong result of a pinned library that no public setting fixes, names
-the upstream report, and is verified for exactly the version in :data:`VERIFIED`:
-:func:`check_versions` stops the build ("re-verify") when a guarded library is another
-version, and ``tests/unit/test_compat.py`` fails then too. The tests that fail without each
-entry are in ``tests/book/test_parallel_build.py``.
+Each entry is verified for exactly the version in :data:`VERIFIED`: :func:`check_versions`
+stops the build ("re-verify") when a guarded library is another version, and
+``tests/unit/test_compat.py`` fails then too. ``tests/book/test_parallel_build.py`` shows that
+entries 1 and 2 are needed (a small book fails without each) and enough.
 
-1. ``sphinx-build -j`` reads the pages in parallel only if every extension declares that it
-   may; three do not (Sphinx then warns, which fails the strict build, and reads serially).
-   For the HTML builder each is safe: sphinx-multitoc-numbering replaces the section
-   numbering that runs in the main process after the read
-   (executablebooks/sphinx-multitoc-numbering#27), sphinx-mathjax-offline copies MathJax
-   when the build ends, and sphinx-jupyterbook-latex acts for the LaTeX builder only (no
-   upstream report for these two). :func:`_declare_parallel_safe` sets their declarations
-   (the ``parallel_read_safe`` and ``parallel_write_safe`` of ``app.extensions[name]``).
-2. sphinx-proof's domain keeps no data of its own (the proofs are in ``env.proof_list``,
-   merged by its ``env-merge-info`` handler) but does not implement
-   ``Domain.merge_domaindata``, whose default raises in a parallel read. The domain is
-   registered again (Sphinx's public ``add_domain(..., override=True)``) as a subclass
-   that merges nothing.
-
-3. Reads of objects that the libraries document no interface for, each behind a function
-   here, checked against :data:`VERIFIED` where it is used:
-
-   - nbval's test items (:func:`is_nbval_cell`, :func:`nbval_cell`, :func:`nbval_outputs`,
-     :func:`nbval_notebook`, :func:`run_in_nbval_kernel`): nbval has no other way to run code
-     in a chapter's kernel (``tests/book/nbval_reuse.py``: a third execution of every chapter
-     less per `make test`);
-   - jupyter_client's ``LocalProvisioner``, whose ``launch_kernel`` the book's provisioner
-     extends and whose ``process``, ``pid``, ``pgid`` and ``cwd`` it sets for a kernel the
-     fork server started (:func:`forked_kernel_provisioner`; ``tools/kernel_forkserver.py``),
-     the ``process`` being a :class:`ForkedKernel`, which does what the provisioner uses of
-     :class:`subprocess.Popen`;
-   - Python's own calls for a fork without exec, which the fork server makes:
-     :func:`keep_out_of_collections` (``gc.freeze``) and :func:`end_forked_child`
-     (``os._exit``);
-   - the ``filename``, ``priority`` and ``attributes`` of the script objects in Sphinx's page
-     context (:func:`script_identity`), to drop sphinx-thebe's duplicate inline script
-     (``tools/book_fixes.py``).
+1. ``sphinx-build -j`` reads in parallel only if every extension declares that it may; three
+   do not (Sphinx then warns, which fails the strict build). For the HTML builder each is
+   safe: sphinx-multitoc-numbering's numbering runs in the main process after the read
+   (executablebooks/sphinx-multitoc-numbering#27), sphinx-mathjax-offline copies MathJax when
+   the build ends, sphinx-jupyterbook-latex acts for LaTeX only. :func:`_declare_parallel_safe`
+   sets their ``parallel_read_safe`` and ``parallel_write_safe`` in ``app.extensions``.
+2. sphinx-proof's domain keeps no data of its own but does not implement
+   ``Domain.merge_domaindata``, whose default raises in a parallel read: it is registered
+   again (``add_domain(..., override=True)``) as a subclass that merges nothing.
+3. Objects the libraries document no interface for, each read behind a function here:
+   nbval's test items (:func:`is_nbval_cell`, :func:`nbval_cell`, :func:`nbval_outputs`,
+   :func:`nbval_notebook`, :func:`run_in_nbval_kernel`; ``tests/book/nbval_reuse.py`` runs
+   the harness's probes in nbval's kernel, one execution of every chapter less per
+   `make test`); jupyter_client's ``LocalProvisioner``, whose ``launch_kernel`` the book's
+   provisioner extends and whose ``process``, ``pid``, ``pgid`` and ``cwd`` it sets for a
+   forked kernel (:func:`forked_kernel_provisioner`, the ``process`` a :class:`ForkedKernel`);
+   Python's calls for a fork without exec (:func:`keep_out_of_collections`, ``gc.freeze``;
+   :func:`end_forked_child`, ``os._exit``); the ``filename``, ``priority`` and ``attributes``
+   of the script objects of Sphinx's page context (:func:`script_identity`), so that
+   ``tools/book_fixes.py`` can drop sphinx-thebe's duplicate inline script.
 
 The other tools use Sphinx's, docutils' and jupyter-cache's public APIs only.
 """

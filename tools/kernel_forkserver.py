@@ -1,27 +1,22 @@
 """Kernels forked from a process that has already imported the libraries every chapter uses.
 
-A fresh ``python -m ipykernel_launcher`` spends 2-3 s of a core on imports (NumPy, SciPy,
-SymPy, Matplotlib, ipykernel, myst-nb's ``glue``) before a chapter's first cell has done
-anything, for each chapter of each run. A fork server pays that once: it imports the
-:data:`PRELOAD` modules and computes :data:`SHARED_RESULTS`, then forks one child per kernel,
-and the child runs ``ipykernel_launcher`` with the argument list, environment and working
-directory the kernel manager asked for, in its own session.
+A fresh kernel spends 2-3 s of a core on imports (NumPy, SciPy, SymPy, Matplotlib, ipykernel)
+before a chapter's first cell runs. The server pays that once: it imports :data:`PRELOAD`,
+computes :data:`SHARED_RESULTS`, then forks one child per kernel, which runs
+``ipykernel_launcher`` with the argument list, environment and folder the kernel manager
+asked for, in its own session. It never imports ``thandle.plotting`` or
+``matplotlib.pyplot``, which hook into the running IPython shell.
 
-Kernels reach it through jupyter_client's documented extension point for starting kernels,
-a kernel provisioner: ``compat.ForkedKernelProvisioner`` (``tools/compat.py``, which holds
-every touch of a library's internals), registered under the entry point group
-``jupyter_client.kernel_provisioners`` as ``thandle-forked`` (``pyproject.toml``), asks
-:func:`forked_kernel` for each kernel. It is named in the metadata of the ``python3``
-kernel spec that :func:`use_forked_kernels` writes under ``_build/jupyter`` and puts first
-on ``JUPYTER_PATH``. Any client that starts a kernel
-by its spec (nbclient for the cache fill, nbval under pytest) then gets a forked kernel,
-while a reader's Jupyter, which never sees that folder, starts ordinary ones. Without a
-running server (``THANDLE_KERNEL_SERVER`` unset) the provisioner launches the ordinary way.
-With ``THANDLE_REFUSE_KERNELS=1`` it refuses to start any kernel: `make book` sets that for
-Sphinx, which must take every chapter from the execution cache.
+Kernels reach it through jupyter_client's kernel provisioner extension point: the ``python3``
+kernel spec that :func:`use_forked_kernels` writes names the ``thandle-forked`` provisioner
+(``compat.ForkedKernelProvisioner``, ``pyproject.toml``), which asks :func:`forked_kernel`.
+Without a server (``THANDLE_KERNEL_SERVER`` unset) kernels start the ordinary way; with
+``THANDLE_REFUSE_KERNELS=1`` (Sphinx in `make book`) none starts.
 
-The server never imports ``thandle.plotting`` or ``matplotlib.pyplot``: both register
-display hooks with the running IPython shell, which must happen inside the kernel.
+Why not :mod:`multiprocessing`'s forkserver: in Python 3.11 the fill's workers, forked from
+the process that started it, cannot use it (python/cpython#86354), so each would start and
+preload its own, and it does not find a preload module on the caller's path
+(python/cpython#117378).
 """
 
 from __future__ import annotations
