@@ -46,7 +46,7 @@ __all__ = [
     "stationary_path",
 ]
 
-#: Quadrature rules: for each, the evaluation points of one segment as
+#: Quadrature rules; for each, the evaluation points of one segment as
 #: (weight / h, fraction of q_k, fraction of q_{k+1}).
 RULES = {
     "midpoint": ((1.0, 0.5, 0.5),),

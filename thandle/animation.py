@@ -4,7 +4,7 @@ r"""What an animation of the spinning body shows: its motion in space and its su
 (:func:`thandle.euler.orientation`) and turns it into a *display frame*: a fixed
 rotation of space chosen so that the constant angular momentum :math:`\mathbf J`
 points straight up. :func:`handle_faces` gives the two cylinders of a
-:class:`~thandle.THandle` (:attr:`~thandle.THandle.cylinders`) as a surface of
+:class:`~thandle.bodies.THandle` (:attr:`~thandle.bodies.THandle.cylinders`) as a surface of
 polygons about its centre of mass. The matplotlib animations built from them are
 in :mod:`thandle.plotting.animation`; this module needs no matplotlib.
 

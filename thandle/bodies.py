@@ -81,7 +81,7 @@ class Cylinder:
 
     @property
     def mass(self) -> float:
-        """Mass: density times volume."""
+        """Mass, density times volume."""
         return self.density * self.volume
 
     def inertia_about_center(self) -> np.ndarray:
@@ -220,17 +220,17 @@ class THandle:
 
     @property
     def stem(self) -> Cylinder:
-        """Cylinder 1: radius R1, height H1, along x3 from x3 = 0 to H1."""
+        """Cylinder 1, of radius R1 and height H1, along x3 from x3 = 0 to H1."""
         return Cylinder(self.R1, self.H1, axis=3, center=(0.0, 0.0, self.H1 / 2), density=self.density)
 
     @property
     def crossbar(self) -> Cylinder:
-        """Cylinder 2: radius R2, length H2, along x2, centred at x1 = 0, x3 = H1 + R2."""
+        """Cylinder 2, of radius R2 and length H2, along x2, centred at x1 = 0, x3 = H1 + R2."""
         return Cylinder(self.R2, self.H2, axis=2, center=(0.0, 0.0, self.H1 + self.R2), density=self.density)
 
     @property
     def cylinders(self) -> tuple[Cylinder, Cylinder]:
-        """``(stem, crossbar)``: each has ``center``, ``direction`` (unit axis), ``radius``
+        """``(stem, crossbar)``; each has ``center``, ``direction`` (unit axis), ``radius``
         and ``height`` (its length), in body coordinates with the origin at the stem's foot.
 
         Examples
@@ -242,7 +242,7 @@ class THandle:
 
     @property
     def extent(self) -> float:
-        """The largest dimension of the handle (length units): the longest edge of the box
+        """The largest dimension of the handle (length units), the longest edge of the box
         it fits in, ``max(H1 + 2 R2, H2, 2 R1)``; drawings scale their axes by it.
 
         Examples
@@ -264,7 +264,7 @@ class THandle:
 
     @property
     def mass(self) -> float:
-        """Mass: density times volume."""
+        """Mass, density times volume."""
         return self.body.mass
 
     @property

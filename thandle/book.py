@@ -38,4 +38,4 @@ STEEL_DENSITY = 7850.0
 """Density of carbon steel, kg/m^3."""
 
 BOOK_HANDLE = THandle(R1=0.01, H1=0.03, R2=0.01, H2=0.04, density=STEEL_DENSITY)
-"""The book's default handle: radii 1 cm, stem 3 cm, crossbar 4 cm, steel (lengths in m)."""
+"""The book's default handle (radii 1 cm, stem 3 cm, crossbar 4 cm, steel; lengths in m)."""

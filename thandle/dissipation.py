@@ -1,4 +1,4 @@
-r"""Internal dissipation that keeps |J|: a spinning body relaxes to its major axis.
+r"""Internal dissipation that keeps :math:`|\mathbf J|`: a spinning body relaxes to its major axis.
 
 A real body flexes, sloshes or rubs inside, so it loses kinetic energy while no
 external torque acts and its angular momentum is kept. The double-bracket
@@ -22,7 +22,7 @@ kinetic energy :math:`T = \tfrac12\mathbf J\cdot\boldsymbol\omega` changes at th
       - |\mathbf J|^2|\boldsymbol\omega|^2\big] \le 0,
 
 (Cauchy-Schwarz), with equality only where omega is parallel to J: steady spin about
-a principal axis. On the sphere of fixed |J| the energy is least at the axis of the
+a principal axis. On the sphere of fixed :math:`|\mathbf J|` the energy is least at the axis of the
 largest moment, and almost every motion ends spinning about it: the exceptions, a set
 of zero area on the sphere, are the steady spins about the two other axes and the
 motions on the four stable curves of the middle axis. That axis stays a saddle under
@@ -114,13 +114,13 @@ def _relax(moments: np.ndarray, omega0: np.ndarray, t: np.ndarray, rate: float) 
 
 
 def relax(I, omega0, t, rate) -> np.ndarray:
-    r"""Body-frame angular velocity under internal dissipation that keeps |J|.
+    r"""Body-frame angular velocity under internal dissipation that keeps :math:`|\mathbf J|`.
 
     Integrates :math:`\dot{\mathbf J} = \mathbf J\times\boldsymbol\omega + \gamma\,
     \mathbf J\times(\mathbf J\times\boldsymbol\omega)/|\mathbf J|` (module docstring)
     with :func:`scipy.integrate.solve_ivp`, DOP853, ``rtol = 1e-12``,
     ``atol = 1e-13 |J|``. ``rate = 0`` is torque-free motion (Euler's equations).
-    The same |J| appears in the denominator throughout, as it is exact.
+    The same :math:`|\mathbf J|` appears in the denominator throughout, as it is exact.
 
     Parameters
     ----------
@@ -207,7 +207,7 @@ def _stable_manifolds(moments: np.ndarray, size: float, rate: float, t: np.ndarr
 
 
 def middle_axis_stable_manifolds(I, rate, t, J=1.0) -> np.ndarray:
-    r"""The four curves on the sphere |J| = J along which a dissipating body ends at the middle axis.
+    r"""The four curves on the sphere ``|J| = J`` along which a dissipating body ends at the middle axis.
 
     Under the dissipation of :func:`~thandle.dissipation.relax` the middle axis is a saddle
     on the sphere: each of the two points :math:`\pm J\mathbf e_\mathrm{mid}` has one
@@ -229,7 +229,7 @@ def middle_axis_stable_manifolds(I, rate, t, J=1.0) -> np.ndarray:
     t : array_like, shape (n,)
         Times before the start point (s), ``0 <= t[0] < t[1] < ...``.
     J : float, optional
-        |J| (kg m^2/s), positive.
+        :math:`|\mathbf J|` (kg m^2/s), positive.
 
     Returns
     -------

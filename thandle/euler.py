@@ -13,7 +13,7 @@ body components of the angular velocity (rad/s). Euler's equations are
 the body-frame form of :math:`\\mathbf N = \\dot{\\mathbf J}` with
 :math:`\\mathbf J = \\mathbf I \\boldsymbol\\omega`.
 
-Components of omega0 smaller than about 1e-150 |omega0| (whose squares underflow)
+Components of omega0 smaller than about ``1e-150 |omega0|`` (whose squares underflow)
 are treated as zero by the exact solution and the period.
 
 Time origin: in every function of this module ``omega0`` is the angular velocity
@@ -183,7 +183,7 @@ def kinetic_energy(I, omega) -> np.ndarray | float:
 
 
 def angular_momentum_norm(I, omega) -> np.ndarray | float:
-    """Magnitude |J| = |(I1 w1, I2 w2, I3 w3)| of the angular momentum (kg m^2/s).
+    """Magnitude ``|J| = |(I1 w1, I2 w2, I3 w3)|`` of the angular momentum (kg m^2/s).
 
     Parameters
     ----------

@@ -2,7 +2,7 @@ r"""What the explorer shows, computed from its slider values (no matplotlib, no 
 
 The explorer of :mod:`thandle.widgets` lets a reader choose a steel T-handle with
 equal radii, ``R1 = R2 = R``, stem height ``H1 = a R`` and crossbar length ``H2 = b R``
-(:meth:`thandle.THandle.from_ratios` with the density
+(:meth:`thandle.THandle.from_ratios() <thandle.bodies.THandle.from_ratios>` with the density
 :data:`thandle.book.STEEL_DENSITY`), the body axis it is spun about, and a small
 tip :math:`\varepsilon` of the initial spin towards a second axis. Its sliders are
 the ratios ``a`` and ``b`` and the radius ``R`` in centimetres; at the starting
@@ -68,7 +68,7 @@ __all__ = [
     "model_constants",
 ]
 
-#: Slider ranges of the explorer: (min, max, step, initial value). a and b span the
+#: Slider ranges of the explorer, each (min, max, step, initial value). a and b span the
 #: window of the region map; R is in centimetres; epsilon is set by its base-10 logarithm.
 SLIDERS = {
     "a": (0.2, 10.0, 0.05, 3.0),

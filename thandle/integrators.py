@@ -72,7 +72,7 @@ __all__ = ["METHODS", "solve_free_body"]
 METHODS = ("rk4", "implicit-midpoint", "splitting", "lie-group")
 #: The methods that can supply omega to the ``"lie-group"`` attitude update.
 OMEGA_METHODS = ("rk4", "implicit-midpoint", "splitting")
-#: More steps than this would fill gigabytes of output: the call is refused.
+#: More steps than this would fill gigabytes of output, so the call is refused.
 MAX_STEPS = 10_000_000
 # Yoshida's triple jump: three Strang steps of gamma1 h, gamma2 h, gamma1 h make order 4.
 _GAMMA1 = 1.0 / (2.0 - 2.0 ** (1.0 / 3.0))
@@ -90,7 +90,7 @@ class FreeBodySolution:
     ``t`` (n,) s; ``omega`` (n, 3) body frame, rad/s; ``quaternion`` (n, 4), scalar last,
     as the method computed it (not renormalized: its norm is how far the attitude is from
     a rotation); ``attitude``, the n rotations body -> space (scipy normalizes the
-    quaternions), the identity at t = 0; ``energy`` T (n,) in J and ``momentum`` |J| (n,)
+    quaternions), the identity at t = 0; ``energy`` T (n,) in J and ``momentum`` ``|J|`` (n,)
     in kg m^2/s, computed from ``omega``; the ``method``, its ``order`` and the ``step``
     taken (s), at most the step asked for.
     """
@@ -107,7 +107,7 @@ class FreeBodySolution:
 
     @property
     def rotation_defect(self) -> np.ndarray:
-        """max |R^T R - 1| (n,) of the matrix R that ``quaternion`` stands for, entry by entry.
+        """``max |R^T R - 1|`` (n,) of the matrix R that ``quaternion`` stands for, entry by entry.
 
         R is the quaternion's rotation formula applied as it is, ``(s^2 - v.v) 1 + 2 v v^T
         + 2 s hat(v)``, so that ``R^T R = |q|^4 1``: zero for a rotation."""
@@ -149,7 +149,7 @@ def solve_free_body(
     FreeBodySolution
         Frozen: ``t`` (k,), ``omega`` (k, 3), ``attitude`` (a scipy ``Rotation`` of k
         rotations, body -> space, the identity at t = 0), ``quaternion`` (k, 4),
-        ``energy`` and ``momentum`` (|J|) along the way, ``method``, ``order``, ``step``,
+        ``energy`` and ``momentum`` (``|J|``) along the way, ``method``, ``order``, ``step``,
         and ``rotation_defect``; k = n + 1 for n steps and ``every = 1``.
 
     Raises

@@ -69,7 +69,7 @@ __all__ = [
     "EXAMPLE_PHONE",
 ]
 
-#: phyphox's CSV export settings (the names in its "Export data" menu): separator and decimal mark.
+#: phyphox's CSV export settings (the names in its "Export data" menu), separator and decimal mark.
 EXPORT_SETTINGS = {
     "CSV (Comma, decimal point)": (",", "."),
     "CSV (Tabulator, decimal point)": ("\t", "."),
@@ -1197,7 +1197,7 @@ def _drag_flight(moments: np.ndarray, w0: np.ndarray, elapsed: np.ndarray, decay
     return scale[:, None] * torque_free_exact(moments, w0, -np.expm1(-decay * elapsed) / decay)
 
 
-#: The simulated phone of the book's example recording: its edges (m) and its principal
+#: The simulated phone of the book's example recording, with its edges (m) and its principal
 #: moments, normalised like a fit's. Like a real phone it is not a uniform box: its I_y/I_z
 #: is a little larger than the box's and its I_x/I_z a little smaller.
 EXAMPLE_PHONE = {

@@ -204,7 +204,7 @@ def is_conserved(charge, lagrangian, coordinates, time) -> bool:
 
 
 def relative_drift(values) -> float:
-    """max_t |Q(t) - Q(t_0)| / |Q(t_0)| for a charge sampled along a trajectory.
+    """``max_t |Q(t) - Q(t_0)| / |Q(t_0)|`` for a charge sampled along a trajectory.
 
     Parameters
     ----------

@@ -98,7 +98,7 @@ def check_free_motion(I: Any, omega0: Any) -> FreeMotion:
 
 
 def invariable_plane(I, omega0) -> tuple[np.ndarray, float]:
-    r"""The invariable plane: its unit normal :math:`\hat{\mathbf J}` and its distance 2T/|J|.
+    r"""The invariable plane: its unit normal :math:`\hat{\mathbf J}` and its distance :math:`2T/|\mathbf J|`.
 
     Parameters
     ----------
@@ -257,7 +257,7 @@ def montgomery_phase(I, omega0) -> float:
 
     Examples
     --------
-    A symmetric body precesses about J at the rate |J| / I_1 (I_1 = I_2), and its
+    A symmetric body precesses about J at the rate :math:`|\mathbf J| / I_1` (I_1 = I_2), and its
     period is 2 pi / lam with lam = (I_3 - I_1) w_3 / I_1 = 1 rad/s here:
 
     >>> dchi = montgomery_phase([1.0, 1.0, 1.5], [1.0, 0.0, 2.0])
@@ -298,7 +298,7 @@ def solid_angle(I, omega0) -> float:
 
     Examples
     --------
-    For a symmetric body J-hat runs on a circle of half-angle beta: |Omega| = 2 pi (1 - cos beta).
+    For a symmetric body J-hat runs on a circle of half-angle beta: ``|Omega| = 2 pi (1 - cos beta)``.
 
     >>> w0 = [1.0, 0.0, 2.0]; beta = np.arctan2(1.0, 1.5 * 2.0)
     >>> bool(np.isclose(abs(solid_angle([1.0, 1.0, 1.5], w0)), 2 * np.pi * (1 - np.cos(beta))))

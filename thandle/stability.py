@@ -284,7 +284,7 @@ def energy_casimir_hessian(I, axis: int, J: float = 1.0) -> np.ndarray:
     axis : int
         The spin axis k: 1, 2 or 3.
     J : float, optional
-        |J| (kg m^2/s), positive.
+        :math:`|\mathbf J|` (kg m^2/s), positive.
 
     Returns
     -------

@@ -23,7 +23,8 @@ moments scale linearly with the density (:func:`evaluate_at` applies it).
 
 The appendix of the source has slips in its limits and integrands; the
 integrals here are the corrected ones. The slips are listed in
-:data:`thandle.errata.ERRATA`; :func:`thandle.errata.slip_check` integrates
+:data:`thandle.errata.ERRATA`;
+:func:`thandle.errata.slip_check() <thandle.errata.checks.slip_check>` integrates
 what the source prints for each of them and the correct form, for the errata
 appendix.
 

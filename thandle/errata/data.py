@@ -33,13 +33,13 @@ __all__ = [
 ]  # Erratum: a record, see thandle.errata
 
 KINDS = ("formula", "integral", "label", "wording", "reference", "precision")
-"""Kinds of slip: a wrong formula; a wrong integrand or limit in an integral; a
+"""Kinds of slip, in this order a wrong formula; a wrong integrand or limit in an integral; a
 quantity given the wrong label or name; a statement whose words change the
 meaning; a cross-reference to the wrong equation or figure; a claim that needs
 a condition it does not state."""
 
 ORIGINS = ("author", "conversion")
-"""Where a slip probably comes from: the author's own slip, or an artifact of
+"""Where a slip probably comes from, the author's own slip or an artifact of
 converting the source file from PDF (a lost overdot, a misread glyph, lost
 limits of integration)."""
 

@@ -56,9 +56,9 @@ __all__ = [
 ]
 
 _GID = "thandle-explorer"  # artists drawn by this module carry this gid, so a redraw can remove them
-#: The largest stem ratio a = H1 / R on the region map: the upper end of the explorer's a slider.
+#: The largest stem ratio a = H1 / R on the region map, the upper end of the explorer's a slider.
 A_MAX = SLIDERS["a"][1]
-#: The largest crossbar ratio b = H2 / R on the region map: the upper end of the explorer's b slider.
+#: The largest crossbar ratio b = H2 / R on the region map, the upper end of the explorer's b slider.
 B_MAX = SLIDERS["b"][1]
 
 

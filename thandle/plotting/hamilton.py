@@ -171,7 +171,7 @@ def plot_momentum_sphere_portrait(
 
 
 def plot_relaxation(I, t, omegas, figsize=(11.0, 3.8), manifolds=None):
-    r"""Relaxation to the major axis: tracks of J/|J| on the sphere, the angle to the axis, and T.
+    r"""Relaxation to the major axis: tracks of ``J/|J|`` on the sphere, the angle to the axis, and T.
 
     Parameters
     ----------

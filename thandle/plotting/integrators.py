@@ -122,7 +122,7 @@ def plot_flip_time_errors(errors):
     Parameters
     ----------
     errors : mapping of str to array_like, shape (k,)
-        For each method, |t_numerical - t_exact| (s) of its first k flips.
+        For each method, ``|t_numerical - t_exact|`` (s) of its first k flips.
 
     Returns
     -------

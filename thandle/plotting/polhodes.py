@@ -104,7 +104,7 @@ def plot_polhodes(I, T, per_regime: int = 4, n: int = 200, elev: float = 22.0, a
 
 
 def plot_sphere_meets_ellipsoid(I, T, J, n: int = 200, elev: float = 22.0, azim: float = 35.0):
-    """The momentum sphere |J| = J cutting the energy ellipsoid (like the source's Fig. 3.1).
+    """The momentum sphere ``|J| = J`` cutting the energy ellipsoid (like the source's Fig. 3.1).
 
     Parameters
     ----------
@@ -189,14 +189,14 @@ def plot_omega_components(t, omega, title: str | None = None):
 
 
 def plot_invariant_drift(t, drifts):
-    """Relative errors of energy and |J| against time, one line per method, log scale.
+    """Relative errors of energy and ``|J|`` against time, one line per method, log scale.
 
     Parameters
     ----------
     t : array_like, shape (n,)
         Times, s.
     drifts : mapping of str to (array_like, array_like)
-        For each method, the relative energy error and the relative |J| error
+        For each method, the relative energy error and the relative ``|J|`` error
         at the times ``t`` (dimensionless). Their absolute values are drawn,
         floored at 1e-17 so that exact zeros still show on the log scale.
 
@@ -295,7 +295,7 @@ def plot_momentum_and_velocity(inertia, omega):
 
 
 def plot_perturbation_growth(t, x, rate, fitted_rate, lower, upper):
-    """A perturbation |x(t)| on a log scale, with the linear-theory and fitted exponentials.
+    """A perturbation ``|x(t)|`` on a log scale, with the linear-theory and fitted exponentials.
 
     Parameters
     ----------
@@ -308,7 +308,7 @@ def plot_perturbation_growth(t, x, rate, fitted_rate, lower, upper):
     fitted_rate : float
         Growth rate fitted to the simulation, 1/s.
     lower, upper : float
-        The window on |x| used for the fit (shaded), same units as x.
+        The window on ``|x|`` used for the fit (shaded), same units as x.
 
     Returns
     -------

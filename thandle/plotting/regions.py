@@ -36,7 +36,7 @@ __all__ = [
     "region_handles_figure",
 ]
 
-#: The three side views: (horizontal body axis, vertical body axis), both 1-based.
+#: The three side views, each (horizontal body axis, vertical body axis), both 1-based.
 VIEWS = {"front": (2, 3), "side": (1, 3), "top": (1, 2)}
 
 
