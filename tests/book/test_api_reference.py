@@ -6,7 +6,9 @@ package), so a module added to thandle is checked without editing this file."""
 
 from __future__ import annotations
 
+import html
 import importlib.util
+import inspect
 import sys
 from pathlib import Path
 
@@ -51,6 +53,17 @@ def missing_entries(html_root: Path) -> list[str]:
     return missing
 
 
+def type_docstrings(html_root: Path) -> list[str]:
+    """Pages that show a built-in type's docstring: a data entry without a doc comment of its own."""
+    firsts = [inspect.getdoc(t).splitlines()[0] for t in (dict, tuple, list, float, int)]
+    return [
+        f"{page.name}: {first}"
+        for page in sorted((html_root / "api").glob("*.html"))
+        for first in firsts
+        if first in html.unescape(page.read_text())
+    ]
+
+
 @pytest.fixture(scope="module")
 def html_root() -> Path:
     if not (HTML / "index.html").is_file():
@@ -79,6 +92,19 @@ def test_entries_show_parameters_returns_and_examples(html_root):
         assert f">{section}" in text, f"thandle.euler's page shows no {section} section"
     assert 'class="math' in text, "thandle.euler's page has no math"
     assert "torque_free_exact" in text
+
+
+def test_data_entries_show_no_type_docstring(html_root):
+    """A re-exported constant (``thandle.plotting.PALETTE``) has no doc comment where it is
+    re-exported: its entry is left without text rather than showing ``dict``'s docstring."""
+    shown = type_docstrings(html_root)
+    assert not shown, "entries show the docstring of their type:\n" + "\n".join(shown)
+
+
+def test_the_type_docstring_check_can_fail(tmp_path):
+    (tmp_path / "api").mkdir()
+    (tmp_path / "api" / "thandle.plotting.html").write_text(f"<p>{html.escape(inspect.getdoc(dict))}</p>")
+    assert type_docstrings(tmp_path) == [f"thandle.plotting.html: {inspect.getdoc(dict).splitlines()[0]}"]
 
 
 def test_the_check_sees_a_missing_entry(tmp_path):
