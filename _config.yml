@@ -71,6 +71,11 @@ sphinx:
     - sphinx.ext.napoleon
   config:
     nitpicky: true
+    # The API pages' primary sidebar: the theme's, drawn without copying every page's
+    # table of contents (_templates/sbt-sidebar-nav-api.html says why it is the same).
+    templates_path: [_templates]
+    html_sidebars:
+      "api/*": [navbar-logo.html, icon-links.html, search-button-field.html, sbt-sidebar-nav-api.html]
     # The one list of references that cannot resolve: the docstrings of thandle name
     # objects of numpy, scipy, sympy, mpmath, matplotlib, ipywidgets and IPython, whose
     # inventories would come from their websites (intersphinx); the build is offline.
