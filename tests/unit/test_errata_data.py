@@ -220,3 +220,26 @@ def test_linear_boundaries_check_gives_the_curved_arc():
     assert arc.subs(S.a, check["arc_end"]) == 0
     assert sp.diff(arc, S.a, 2) != 0  # not a straight line
     assert math.isclose(float(check["arc_peak_b"]), (69 - 11 * math.sqrt(33)) / 64, rel_tol=1e-12)
+
+
+def test_shortcuts_of_slip_check_give_what_a_fresh_computation_gives():
+    # slip_check caches the region volumes by their limits and takes a lone part's values as the
+    # totals: both must give exactly (srepr) what computing each from scratch gives
+    from thandle.errata import checks
+
+    c3 = sym.center_of_mass()[2]
+    for key in SLIP_CHECK_KEYS[:-1]:
+        check = slip_check(key)
+        for name, source, correct in CHECK_BUILDERS[key]():
+            part = check["parts"][name]
+            for integrals, field in ((source, "region_volume_source"), (correct, "region_volume_correct")):
+                fresh = None
+                if integrals and all(len(i.limits) == 3 for i in integrals):
+                    jacobian = {S.z: S.r, S.y: S.rho}
+                    volumes = (sp.integrate(jacobian[i.limits[0][0]], *i.limits) for i in integrals)
+                    fresh = sp.simplify(sp.Add(*volumes))
+                assert sp.srepr(part[field]) == sp.srepr(fresh), (key, name, field)
+            assert sp.srepr(part["source_value"]) == sp.srepr(checks._value(source, c3)), (key, name)
+        for field in ("source_value", "correct_value", "difference"):
+            fresh = sp.factor(sp.cancel(sp.Add(*(p[field] for p in check["parts"].values()))))
+            assert sp.srepr(check[field]) == sp.srepr(fresh), (key, field)

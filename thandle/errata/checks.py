@@ -164,9 +164,15 @@ def _region_volume(integrals):
     """Volume of the solid the limits describe (integrand replaced by the Jacobian), or None."""
     if not integrals or any(len(i.limits) != 3 for i in integrals):
         return None
-    return sp.simplify(
-        sp.Add(*(sp.integrate(_r if i.limits[0][0] == _z else _rho, *i.limits) for i in integrals))
-    )
+    return _limits_volume(tuple(i.limits for i in integrals))
+
+
+@cache
+def _limits_volume(regions):
+    """The volume of :func:`_region_volume` for a tuple of limits; the slips share 12 regions
+    among 31 integrals, so each is integrated and simplified once (a pure function of its
+    hashable limits)."""
+    return sp.simplify(sp.Add(*(sp.integrate(_r if lim[0][0] == _z else _rho, *lim) for lim in regions)))
 
 
 def _value(integrals, c3):
@@ -212,8 +218,14 @@ def _slip_check(key):
         if len(source) == 1 and len(correct) == 1 and source[0].limits == correct[0].limits:
             part["integrand_difference"] = sp.simplify(source[0].function - correct[0].function)
         parts[name] = MappingProxyType(part)
+    # one part: its values are the totals (factor(cancel(.)) of a factored value gives it again,
+    # tests/unit checks that against the sum for every key)
     total = {
-        field: sp.factor(sp.cancel(sp.Add(*(p[field] for p in parts.values()))))
+        field: (
+            next(iter(parts.values()))[field]
+            if len(parts) == 1
+            else sp.factor(sp.cancel(sp.Add(*(p[field] for p in parts.values()))))
+        )
         for field in ("source_value", "correct_value", "difference")
     }
     result.update(parts=MappingProxyType(parts), **total)
