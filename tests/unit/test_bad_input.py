@@ -1662,15 +1662,22 @@ def coverage_problems(public: dict, specs: dict[str, Spec]) -> list[str]:
 
 
 # The valid calls of the animation builders make animations that are never rendered;
-# collecting them here keeps matplotlib's warning about that inside this filter.
+# collecting them here keeps matplotlib's warning about that inside this filter. The objects
+# that exist before the test are frozen (gc.freeze) while it runs, so that the collection
+# scans only the test's own objects, the animations among them (a full collection of a
+# worker's objects costs a tenth of a second or more, a frozen one a hundredth).
 @pytest.mark.filterwarnings("ignore:Animation was deleted without rendering:UserWarning")
 @pytest.mark.parametrize("name", sorted(SPECS))
 def test_public_callable_refuses_bad_input(name):
+    animations = "animation" in name
+    if animations:
+        gc.freeze()
     try:
         assert_refuses_bad_input(name, SPECS[name])
     finally:
-        if "animation" in name:
+        if animations:
             gc.collect()
+            gc.unfreeze()
 
 
 def test_every_public_callable_has_a_spec():
