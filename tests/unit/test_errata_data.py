@@ -33,7 +33,9 @@ FORMS = sym.source_closed_forms()
 
 
 def is_zero(expr) -> bool:
-    return sp.simplify(expr) == 0
+    """Whether ``expr`` is identically zero: expanded to 0 (exact, and a tenth of simplify's
+    cost for most of these identities), else simplified to 0."""
+    return sp.expand(expr) == 0 or sp.simplify(expr) == 0
 
 
 def _document():
