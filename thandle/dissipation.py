@@ -92,12 +92,13 @@ def _relax(moments: np.ndarray, omega0: np.ndarray, t: np.ndarray, rate: float) 
     J0 = moments * omega0
     size = float(np.linalg.norm(J0))
 
-    i1, i2, i3 = inverse
+    i1, i2, i3 = inverse.tolist()
     array = np.array
 
-    # The cross products written out: np.cross on one 3-vector costs ten times this.
+    # The cross products written out: np.cross on one 3-vector costs ten times this. On
+    # Python floats (tolist): numpy scalars' arithmetic, the same IEEE operations, costs more.
     def rhs(_t, J):
-        j1, j2, j3 = J
+        j1, j2, j3 = J.tolist()
         w1, w2, w3 = i1 * j1, i2 * j2, i3 * j3
         f1, f2, f3 = j2 * w3 - j3 * w2, j3 * w1 - j1 * w3, j1 * w2 - j2 * w1  # J x omega
         if rate == 0.0:
