@@ -35,6 +35,14 @@ QD = sp.symbols("phidot thetadot psidot", real=True)
 QDD = sp.symbols("phiddot thetaddot psiddot", real=True)
 
 
+def vanishes(expr) -> bool:
+    """Whether ``expr`` is identically zero: its expansion is 0, or the trigsimp of its
+    expansion is (both exact, and several times cheaper here than simplify), else it
+    simplifies to 0."""
+    expanded = sp.expand(expr)
+    return expanded == 0 or sp.trigsimp(expanded) == 0 or sp.simplify(expr) == 0
+
+
 def as_symbols(expr):
     """Replace phi(t), its derivatives, ... by plain symbols (second derivatives first)."""
     replace = {}
@@ -117,9 +125,9 @@ def test_euler_lagrange_equations_are_eulers_equations():
     wdot = J * sp.Matrix(QDD) + w.jacobian(Q) * sp.Matrix(QD)
     I = sp.diag(I1, I2, I3)
     euler_residual = I * wdot - (I * w).cross(w)  # zero <=> I1 w1' = (I2 - I3) w2 w3, ...
-    assert sp.simplify(euler_residual[0] - (I1 * wdot[0] - (I2 - I3) * w[1] * w[2])) == 0
-    assert [sp.simplify(e) for e in EL + J.T * euler_residual] == [0, 0, 0]
-    assert sp.simplify(J.det() + sp.sin(Q[1])) == 0  # invertible away from theta = 0, pi: equivalent
+    assert vanishes(euler_residual[0] - (I1 * wdot[0] - (I2 - I3) * w[1] * w[2]))
+    assert [vanishes(e) for e in EL + J.T * euler_residual] == [True, True, True]
+    assert vanishes(J.det() + sp.sin(Q[1]))  # invertible away from theta = 0, pi: equivalent
 
 
 def test_euler_lagrange_solved_for_accelerations_gives_eulers_equations_symmetric_top():
@@ -132,7 +140,7 @@ def test_euler_lagrange_solved_for_accelerations_gives_eulers_equations_symmetri
     w = sp.Matrix(body_angular_velocity(*Q, *QD))
     wdot = (w.jacobian(QD) * sp.Matrix(QDD) + w.jacobian(Q) * sp.Matrix(QD)).subs(solution[0])
     euler = [(I1 - I3) * w[1] * w[2] / I1, (I3 - I1) * w[2] * w[0] / I1, 0]
-    assert [sp.simplify(a - b) for a, b in zip(wdot, euler)] == [0, 0, 0]
+    assert [vanishes(a - b) for a, b in zip(wdot, euler)] == [True, True, True]
 
 
 def mechanics_body(I1, I2, I3):
