@@ -2,9 +2,7 @@
 
 nbformat and myst_nb are imported inside the tests that use them: importing either takes
 about a second (jsonschema's format checkers), which every worker of `make check` would
-otherwise spend collecting this file. And :func:`_nbformat` imports nbformat without
-rfc3987_syntax, whose Earley parser for jsonschema's "iri" formats (a format no notebook
-schema uses) takes most of that second to build.
+otherwise spend collecting this file.
 """
 
 from __future__ import annotations
@@ -22,26 +20,9 @@ from chapter_deps import ROOT, toc_notebooks  # noqa: E402
 from execute_chapters import merge_stream_chunks  # noqa: E402
 
 
-def _nbformat():
-    """nbformat, imported (if jsonschema is not yet) with rfc3987_syntax out of jsonschema's reach.
-
-    jsonschema builds rfc3987_syntax's parser at import, for its "iri" and "iri-reference"
-    format checkers; nbformat's schemas use no format, and myst_nb imported after this finds
-    nbformat imported. Once nbformat is in, rfc3987_syntax is importable again as before.
-    """
-    if "jsonschema" not in sys.modules and "rfc3987_syntax" not in sys.modules:
-        sys.modules["rfc3987_syntax"] = None  # an import of it raises ImportError
-        try:
-            import nbformat
-        finally:
-            del sys.modules["rfc3987_syntax"]
+def _cell(*outputs):
     import nbformat
 
-    return nbformat
-
-
-def _cell(*outputs):
-    nbformat = _nbformat()
     notebook = nbformat.v4.new_notebook()
     notebook.cells = [nbformat.v4.new_code_cell("print()")]
     notebook.cells[0].outputs = [nbformat.from_dict(output) for output in outputs]
@@ -56,7 +37,6 @@ FIGURE = {"output_type": "display_data", "data": {"text/plain": "<Figure>"}, "me
 
 
 def test_a_print_split_from_its_newline_reaches_the_page_as_printed():
-    _nbformat()
     from myst_nb.core.utils import coalesce_streams
 
     notebook = _cell(_stream("a: True"), _stream("\nb: True\n"))
@@ -83,7 +63,7 @@ def test_each_run_of_streams_is_joined_per_stream_and_other_outputs_keep_their_p
 
 
 def test_cells_without_outputs_are_left_alone():
-    nbformat = _nbformat()
+    import nbformat
 
     notebook = nbformat.v4.new_notebook()
     notebook.cells = [nbformat.v4.new_markdown_cell("text"), nbformat.v4.new_code_cell("x = 1")]
