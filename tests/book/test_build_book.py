@@ -52,7 +52,8 @@ def _git(copy: Path, *args: str) -> str:
 
 def _make(copy: Path, *targets: str, env: dict | None = None) -> subprocess.CompletedProcess:
     return subprocess.run(
-        ["make", "--no-print-directory", f"VENV={VENV}", *targets],
+        # -o: the venv running the tests is taken as installed, never installed again from the copy
+        ["make", "--no-print-directory", f"VENV={VENV}", "-o", str(VENV / ".installed"), *targets],
         cwd=copy,
         env=env or _env(copy),
         capture_output=True,
