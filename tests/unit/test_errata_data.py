@@ -13,6 +13,7 @@ from importlib import resources
 import numpy as np
 import pytest
 import sympy as sp
+from identities import vanishes
 
 from thandle import THandle
 from thandle import symbolic as sym
@@ -30,12 +31,6 @@ from thandle.errata.data import DATA_FILE, _parse
 
 S = sym.symbols()
 FORMS = sym.source_closed_forms()
-
-
-def is_zero(expr) -> bool:
-    """Whether ``expr`` is identically zero: expanded to 0 (exact, and a tenth of simplify's
-    cost for most of these identities), else simplified to 0."""
-    return sp.expand(expr) == 0 or sp.simplify(expr) == 0
 
 
 def _document():
@@ -110,7 +105,7 @@ def test_i11_offset_error_is_m2_s_2d_plus_s_with_two_zeros():
     gap = slip_check("5.1-I11-offset")["difference"]
     c3 = sym.center_of_mass()[2]
     s, d = S.H2 - S.R2, S.H1 + S.R2 - c3
-    assert is_zero(gap - sp.pi * S.R2**2 * S.H2 * s * (2 * d + s))
+    assert vanishes(gap - sp.pi * S.R2**2 * S.H2 * s * (2 * d + s))
     thin = sp.lambdify(S.H2, gap.subs({S.R1: 1, S.R2: 1, S.H1: sp.Rational(1, 10)}))
     zeros = sorted(
         float(z)
@@ -145,18 +140,18 @@ def test_slip_checks_are_keyed_by_errata_keys():
 def test_slipped_limits_give_other_values():
     # independent values: the stem's first moment with z from 1 to H1, by hand
     stem = slip_check("5.1-cm-x3-limits")["parts"]["stem"]
-    assert is_zero(stem["source_value"] - sp.pi * S.R1**2 * (S.H1**2 - 1) / 2)
-    assert is_zero(stem["correct_value"] - sp.pi * S.R1**2 * S.H1**2 / 2)
+    assert vanishes(stem["source_value"] - sp.pi * S.R1**2 * (S.H1**2 - 1) / 2)
+    assert vanishes(stem["correct_value"] - sp.pi * S.R1**2 * S.H1**2 / 2)
     stem = slip_check("5.1-I13-limits")["parts"]["stem"]
-    assert is_zero(stem["source_value"] + sp.sin(2) / 6)  # -(sin 2)(1/3)(1/2)
+    assert vanishes(stem["source_value"] + sp.sin(2) / 6)  # -(sin 2)(1/3)(1/2)
     assert stem["correct_value"] == 0
     # without the Jacobians: 2 pi R H per cylinder instead of pi R^2 H
     volume = slip_check("5.1-volume-jacobian")
-    assert is_zero(volume["source_value"] - 2 * sp.pi * (S.R1 * S.H1 + S.R2 * S.H2))
-    assert is_zero(volume["correct_value"] - FORMS["4.1.4"])
+    assert vanishes(volume["source_value"] - 2 * sp.pi * (S.R1 * S.H1 + S.R2 * S.H2))
+    assert vanishes(volume["correct_value"] - FORMS["4.1.4"])
     # a double integral over the stem gives its cross-section, the triple one its volume
     triple = slip_check("4.1.1-triple-integral")
-    assert is_zero(triple["source_value"] - sp.pi * S.R1**2) and is_zero(
+    assert vanishes(triple["source_value"] - sp.pi * S.R1**2) and vanishes(
         triple["correct_value"] - sp.pi * S.R1**2 * S.H1
     )
     for key in (
@@ -166,16 +161,16 @@ def test_slipped_limits_give_other_values():
         "5.1-volume-jacobian",
         "5.1-I13-limits",
     ):
-        assert not is_zero(slip_check(key)["difference"]), key
+        assert not vanishes(slip_check(key)["difference"]), key
 
 
 def test_corrected_values_are_the_source_closed_forms():
     c3 = sym.center_of_mass()[2]
     cm3 = slip_check("5.1-cm-x3-limits")["correct_value"]
-    assert is_zero(cm3 / FORMS["4.1.4"] - FORMS["4.1.7"])
+    assert vanishes(cm3 / FORMS["4.1.4"] - FORMS["4.1.7"])
     # I22's stem term plus the crossbar term from the derivation is (4.1.10)
     i22_stem = slip_check("5.1-I22-limit")["correct_value"]
-    assert is_zero(i22_stem + sym.component_integrals()["I22"][1].subs(S.C3, c3) - FORMS["4.1.10"])
+    assert vanishes(i22_stem + sym.component_integrals()["I22"][1].subs(S.C3, c3) - FORMS["4.1.10"])
 
 
 def test_harmless_slips_still_describe_the_wrong_solid():
@@ -188,11 +183,11 @@ def test_harmless_slips_still_describe_the_wrong_solid():
     ):
         check = slip_check(key)["parts"][part]
         assert check["difference"] == 0
-        assert not is_zero(check["region_volume_source"] - check["region_volume_correct"]), (key, part)
+        assert not vanishes(check["region_volume_source"] - check["region_volume_correct"]), (key, part)
     # the region the handle's limits describe is the cylinder itself
     stem = slip_check("5.1-cm-x1-limits")["parts"]["stem"]
-    assert is_zero(stem["region_volume_correct"] - sp.pi * S.R1**2 * S.H1)
-    assert is_zero(stem["region_volume_source"] - sp.pi * S.R1**2 * (S.H1 - 1))
+    assert vanishes(stem["region_volume_correct"] - sp.pi * S.R1**2 * S.H1)
+    assert vanishes(stem["region_volume_source"] - sp.pi * S.R1**2 * (S.H1 - 1))
 
 
 def test_i23_crossbar_term_is_missing_in_the_source_but_zero():
@@ -204,14 +199,14 @@ def test_i23_crossbar_term_is_missing_in_the_source_but_zero():
 def test_i33_slip_has_the_right_value_but_the_wrong_integrand():
     check = slip_check("5.1-I33-integrand")
     assert check["difference"] == 0
-    assert is_zero(check["parts"]["stem"]["integrand_difference"] - S.r**3 * sp.cos(2 * S.theta))
+    assert vanishes(check["parts"]["stem"]["integrand_difference"] - S.r**3 * sp.cos(2 * S.theta))
 
 
 def test_corrected_integrals_are_those_of_the_derivation():
     _, bar = sym.integrand_table()["I11"]
     crossbar = slip_check("5.1-I11-offset")["parts"]["crossbar"]
     assert crossbar["correct_integrals"][0].limits == bar.limits
-    assert is_zero(
+    assert vanishes(
         crossbar["correct_value"] - sym.component_integrals()["I11"][1].subs(S.C3, sym.center_of_mass()[2])
     )
 

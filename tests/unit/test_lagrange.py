@@ -4,6 +4,7 @@
 import numpy as np
 import pytest
 import sympy as sp
+from identities import vanishes
 
 from thandle.constraints import constraint_force_from_lagrange, embed_trajectory, newton_with_multiplier
 from thandle.lagrange import (
@@ -28,12 +29,6 @@ def dot(a, b):
     return sum(ai * bi for ai, bi in zip(a, b))
 
 
-def zero(expr):
-    """Whether ``expr`` is identically zero: expanded to 0 (exact, and a tenth of simplify's
-    cost for most of these identities), else simplified to 0."""
-    return sp.expand(expr) == 0 or sp.simplify(expr) == 0
-
-
 def pendulum_lagrangian():
     v = [e.diff(t) for e in SPHERE]
     return m / 2 * dot(v, v) - m * g * SPHERE[2]
@@ -47,9 +42,9 @@ def test_tangent_vectors_are_orthogonal_to_grad_f(embedding, coords):
     # (2.1.2)-(2.1.3): the constraint force lambda grad f has no component along dx/dq^alpha
     radius = ell if embedding is SPHERE else R
     grad_f = [2 * e for e in embedding]  # f = |x|^2 - radius^2
-    assert zero(dot(embedding, embedding) - radius**2)
+    assert vanishes(dot(embedding, embedding) - radius**2)
     for q in coords:
-        assert zero(dot(grad_f, [e.diff(q) for e in embedding]))
+        assert vanishes(dot(grad_f, [e.diff(q) for e in embedding]))
 
 
 def test_generalized_force_is_minus_dV_dq():
@@ -57,7 +52,7 @@ def test_generalized_force_is_minus_dV_dq():
     force = [0, 0, -m * g]
     V_of_q = m * g * SPHERE[2]
     for q in (theta, phi):
-        assert zero(dot(force, [e.diff(q) for e in SPHERE]) + V_of_q.diff(q))
+        assert vanishes(dot(force, [e.diff(q) for e in SPHERE]) + V_of_q.diff(q))
 
 
 @pytest.mark.parametrize("embedding, coords", [(SPHERE, [theta, phi]), (HOOP, [theta])])
@@ -68,19 +63,19 @@ def test_velocity_identities(embedding, coords):
         explicit = sum(e.diff(q) * q.diff(t) for q in coords) + sp.diff(
             e.subs({q: sp.Symbol(f"s{i}") for i, q in enumerate(coords)}), t
         ).subs({sp.Symbol(f"s{i}"): q for i, q in enumerate(coords)})
-        assert zero(vi - explicit)
+        assert vanishes(vi - explicit)
     for q in coords:
         for vi, e in zip(v, embedding):
-            assert zero(vi.diff(q.diff(t)) - e.diff(q))  # (2.1.8)
-            assert zero(e.diff(q).diff(t) - vi.diff(q))  # d/dt dx/dq = dv/dq
+            assert vanishes(vi.diff(q.diff(t)) - e.diff(q))  # (2.1.8)
+            assert vanishes(e.diff(q).diff(t) - vi.diff(q))  # d/dt dx/dq = dv/dq
         # (2.1.6): product rule
         xdd = [e.diff(t, 2) for e in embedding]
         lhs = dot(xdd, [e.diff(q) for e in embedding])
         rhs = dot(v, [e.diff(q) for e in embedding]).diff(t) - dot(v, [e.diff(q).diff(t) for e in embedding])
-        assert zero(lhs - rhs)
+        assert vanishes(lhs - rhs)
         # the kinetic term: m x'' . dx/dq = d/dt dT/dq' - dT/dq with T = m v.v / 2 (the square!)
         T = m / 2 * dot(v, v)
-        assert zero(m * lhs - (T.diff(q.diff(t)).diff(t) - T.diff(q)))
+        assert vanishes(m * lhs - (T.diff(q.diff(t)).diff(t) - T.diff(q)))
         # T = (1/2) m sum v (no square) fails the same identity
         T_wrong = m / 2 * sum(v)
         wrong = m * lhs - (T_wrong.diff(q.diff(t)).diff(t) - T_wrong.diff(q))
@@ -98,7 +93,7 @@ def test_lagrange_equations_from_newton_projection():
         projected = dot([m * x.diff(t, 2) for x in SPHERE], [x.diff(q) for x in SPHERE]) - dot(
             [0, 0, -m * g], [x.diff(q) for x in SPHERE]
         )
-        assert zero(projected - e)
+        assert vanishes(projected - e)
         assert V.diff(q.diff(t)) == 0
 
 
@@ -106,15 +101,15 @@ def test_euler_lagrange_equations_oscillator_sign():
     x = sp.Function("x")(t)
     k = sp.Symbol("k", positive=True)
     (eq,) = euler_lagrange_equations(m * x.diff(t) ** 2 / 2 - k * x**2 / 2, [x], t)
-    assert zero(eq - (m * x.diff(t, 2) + k * x))
+    assert vanishes(eq - (m * x.diff(t, 2) + k * x))
 
 
 def test_spherical_pendulum_accelerations():
     acc = solve_accelerations(pendulum_lagrangian(), [theta, phi], t)
     th_dd = sp.sin(theta) * sp.cos(theta) * phi.diff(t) ** 2 - g / ell * sp.sin(theta)
     ph_dd = -2 * sp.cos(theta) / sp.sin(theta) * theta.diff(t) * phi.diff(t)
-    assert zero(acc[0] - th_dd)
-    assert zero(acc[1] - ph_dd)
+    assert vanishes(acc[0] - th_dd)
+    assert vanishes(acc[1] - ph_dd)
 
 
 def test_first_order_system_matches_accelerations():

@@ -10,6 +10,7 @@ import pytest
 import sympy as sp
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from identities import vanishes
 from scipy.optimize import brentq
 
 from thandle import THandle, boundaries
@@ -19,28 +20,22 @@ S = sym.symbols()
 FORMS = sym.source_closed_forms()
 
 
-def is_zero(expr) -> bool:
-    """Whether ``expr`` is identically zero: expanded to 0 (exact, and a tenth of simplify's
-    cost for most of these identities), else simplified to 0."""
-    return sp.expand(expr) == 0 or sp.simplify(expr) == 0
-
-
 # --- exact identities with the source's closed forms --------------------------------------------
 
 
 def test_volume_is_4_1_4():
-    assert is_zero(sym.volume() - FORMS["4.1.4"])
+    assert vanishes(sym.volume() - FORMS["4.1.4"])
 
 
 def test_center_of_mass_is_4_1_5_to_4_1_7():
     com = sym.center_of_mass()
     assert com[0] == 0 and com[1] == 0
-    assert is_zero(com[2] - FORMS["4.1.7"])
+    assert vanishes(com[2] - FORMS["4.1.7"])
 
 
 @pytest.mark.parametrize("index, label", [(0, "4.1.9"), (1, "4.1.10"), (2, "4.1.11")])
 def test_diagonal_is_source_closed_form(index, label):
-    assert is_zero(sym.inertia_tensor()[index, index] - FORMS[label])
+    assert vanishes(sym.inertia_tensor()[index, index] - FORMS[label])
 
 
 @pytest.mark.parametrize("j, k", [(j, k) for j in range(3) for k in range(3) if j != k])
@@ -68,23 +63,23 @@ def test_integrals_are_unevaluated_and_use_the_appendix_limits():
 
 @pytest.mark.parametrize("index, label", [(0, "4.2.2"), (1, "4.2.3"), (2, "4.2.4")])
 def test_equal_radii_reduction(index, label):
-    assert is_zero(sym.reduced_moments()[index] - FORMS[label])
+    assert vanishes(sym.reduced_moments()[index] - FORMS[label])
 
 
 @pytest.mark.parametrize("index, label", [(0, "4.2.5"), (1, "4.2.6"), (2, "4.2.7")])
 def test_ratio_forms_with_pi_R5(index, label):
     reduced = sym.reduced_moments()[index].subs({S.H1: S.a * S.R, S.H2: S.b * S.R})
-    assert is_zero(reduced - FORMS[label])
+    assert vanishes(reduced - FORMS[label])
 
 
 @pytest.mark.parametrize("index, label", [(0, "4.2.8"), (1, "4.2.9"), (2, "4.2.10")])
 def test_ratio_reduction(index, label):
-    assert is_zero(sym.ratio_moments()[index] - FORMS[label])
+    assert vanishes(sym.ratio_moments()[index] - FORMS[label])
 
 
 def test_i1_minus_i2_depends_on_b_only():
     I1, I2, _ = sym.ratio_moments()
-    assert is_zero(I1 - I2 - S.b * (S.b**2 - 3))
+    assert vanishes(I1 - I2 - S.b * (S.b**2 - 3))
 
 
 def test_stem_integrals_match_the_textbook_cylinder():
@@ -92,9 +87,9 @@ def test_stem_integrals_match_the_textbook_cylinder():
     ints = sym.component_integrals()
     mass = sp.pi * S.R1**2 * S.H1
     middle = {S.C3: S.H1 / 2}
-    assert is_zero(ints["I33"][0].subs(middle) - mass * S.R1**2 / 2)
+    assert vanishes(ints["I33"][0].subs(middle) - mass * S.R1**2 / 2)
     for name in ("I11", "I22"):
-        assert is_zero(ints[name][0].subs(middle) - mass * (3 * S.R1**2 + S.H1**2) / 12)
+        assert vanishes(ints[name][0].subs(middle) - mass * (3 * S.R1**2 + S.H1**2) / 12)
 
 
 # --- symbolic at numbers equals the composite-body numerics --------------------------------------

@@ -13,6 +13,7 @@ import math
 import numpy as np
 import pytest
 import sympy as sp
+from identities import vanishes
 from scipy.spatial.transform import Rotation
 from sympy.calculus.euler import euler_equations
 
@@ -33,14 +34,6 @@ ANGLES = [sp.Function(n)(t) for n in ("phi", "theta", "psi")]
 Q = sp.symbols("phi theta psi", real=True)
 QD = sp.symbols("phidot thetadot psidot", real=True)
 QDD = sp.symbols("phiddot thetaddot psiddot", real=True)
-
-
-def vanishes(expr) -> bool:
-    """Whether ``expr`` is identically zero: its expansion is 0, or the trigsimp of its
-    expansion is (both exact, and several times cheaper here than simplify), else it
-    simplifies to 0."""
-    expanded = sp.expand(expr)
-    return expanded == 0 or sp.trigsimp(expanded) == 0 or sp.simplify(expr) == 0
 
 
 def as_symbols(expr):
