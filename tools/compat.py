@@ -34,10 +34,9 @@ from __future__ import annotations
 import functools
 import gc
 import os
-import signal
-import subprocess
-import time
 from importlib.metadata import version
+
+import psutil
 
 #: The versions each entry was verified on (requirements.lock pins them).
 VERIFIED = {
@@ -120,40 +119,32 @@ def nbval_notebook(collector):
 
 
 def run_in_nbval_kernel(collector, code: str, timeout: float) -> tuple[list[dict], str | None]:
-    """Run ``code`` in the still-running kernel of nbval's notebook ``collector``.
+    """Run ``code`` in the still-running kernel of nbval's notebook ``collector``, through
+    jupyter_client's ``execute_interactive``.
 
     Returns the outputs (stream, results, an error as ``ename``/``evalue``) and the traceback
     of an error (None without one), once the kernel is idle and its messages are all read.
     Raises RuntimeError if the kernel is not running (also for empty ``code``).
     """
-    from queue import Empty
-
     kernel = collector.kernel
     if kernel is None or not kernel.is_alive():
         raise RuntimeError("the notebook's nbval kernel is not running")
-    if not code.strip():
-        return [], None
-    msg_id = kernel.execute_cell_input(code, allow_stdin=False)
-    kernel.await_reply(msg_id, timeout=timeout)
-    outputs, raised = [], None
-    while True:
-        try:
-            msg = kernel.get_message("iopub", timeout=5)
-        except Empty:
-            break
-        if msg.get("parent_header", {}).get("msg_id") != msg_id:
-            continue
-        kind, content = msg["msg_type"], msg["content"]
-        if kind == "status" and content.get("execution_state") == "idle":
-            break
+    outputs, tracebacks = [], []
+
+    def keep(message: dict) -> None:
+        kind, content = message["msg_type"], message["content"]
         if kind == "stream":
             outputs.append({"output_type": "stream", "text": content["text"]})
         elif kind in ("execute_result", "display_data"):
             outputs.append({"output_type": kind, "data": content.get("data", {})})
         elif kind == "error":
             outputs.append({"output_type": "error", "ename": content["ename"], "evalue": content["evalue"]})
-            raised = "\n".join(content.get("traceback", []))
-    return outputs, raised
+            tracebacks.append("\n".join(content.get("traceback", [])))
+
+    if code.strip():
+        options = {"store_history": False, "allow_stdin": False, "stop_on_error": False}
+        kernel.kc.execute_interactive(code, timeout=timeout, output_hook=keep, **options)
+    return outputs, (tracebacks or [None])[0]
 
 
 def keep_out_of_collections() -> None:
@@ -171,41 +162,19 @@ def end_forked_child(status: int) -> None:
     os._exit(status)
 
 
-class ForkedKernel:
-    """What jupyter_client's provisioner uses of :class:`subprocess.Popen`, for a kernel that
-    is the server's child (the server reaps it): "alive" means "the pid exists"."""
+class ForkedKernel(psutil.Process):
+    """A kernel that is the fork server's child (the server reaps it), with what
+    jupyter_client's provisioner uses of :class:`subprocess.Popen`: psutil's signals and
+    ``wait``, no pipes, and ``poll`` (None while it runs, else 0)."""
 
     stdin = stdout = stderr = None
 
     def __init__(self, pid: int, cwd: str) -> None:
-        self.pid, self.cwd = pid, cwd
-        self.returncode: int | None = None
+        super().__init__(pid)
+        self.cwd = cwd
 
     def poll(self) -> int | None:
-        if self.returncode is None:
-            try:
-                os.kill(self.pid, 0)
-            except ProcessLookupError:
-                self.returncode = 0
-        return self.returncode
-
-    def wait(self, timeout: float | None = None) -> int:
-        deadline = None if timeout is None else time.monotonic() + timeout
-        while self.poll() is None:
-            if deadline is not None and time.monotonic() > deadline:
-                raise subprocess.TimeoutExpired("kernel", timeout)
-            time.sleep(0.02)
-        return self.returncode
-
-    def send_signal(self, signum: int) -> None:
-        if self.poll() is None:
-            os.kill(self.pid, signum)
-
-    def terminate(self) -> None:
-        self.send_signal(signal.SIGTERM)
-
-    def kill(self) -> None:
-        self.send_signal(signal.SIGKILL)
+        return None if self.is_running() else 0
 
 
 @functools.cache

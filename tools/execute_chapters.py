@@ -178,7 +178,7 @@ def main(argv: list[str] | None = None) -> int:
     use_forked_kernels()
     server = ForkServer() if args.fork else None  # it imports the libraries meanwhile
     try:
-        return _fill(args, config, server)
+        return _fill(args, config)
     finally:
         if server is not None:
             server.close()
@@ -207,7 +207,7 @@ def _stale(chapters, records, cache, force) -> list[Path]:
     return stale
 
 
-def _fill(args, config: dict, server) -> int:
+def _fill(args, config: dict) -> int:
     """Execute and cache the stale chapters of ``args``."""
     from jupyter_cache import get_cache
     from jupyter_cache.base import CacheBundleIn
@@ -227,8 +227,6 @@ def _fill(args, config: dict, server) -> int:
     times = json.loads(TIMES_FILE.read_text()) if TIMES_FILE.is_file() else {}
     stale.sort(key=lambda p: expected_cost(p, times), reverse=True)
     failures, start = [], time.perf_counter()
-    if stale and server is not None:
-        server.wait_ready()  # before the pool forks: the workers inherit its address
     with ProcessPoolExecutor(
         max_workers=max(1, min(args.jobs, len(stale))), initializer=_start_worker
     ) as pool:

@@ -28,7 +28,6 @@ import socket
 import subprocess
 import sys
 import tempfile
-import time
 from pathlib import Path
 
 from compat import ForkedKernel, end_forked_child, keep_out_of_collections
@@ -78,7 +77,7 @@ REFUSE = "THANDLE_REFUSE_KERNELS"
 ROOT = Path(__file__).resolve().parent.parent
 
 
-def _serve(address: str) -> None:
+def _serve(listening: int) -> None:
     import importlib
 
     os.environ.setdefault("MPLBACKEND", INLINE_BACKEND)
@@ -93,10 +92,7 @@ def _serve(address: str) -> None:
         raise RuntimeError(f"the fork server imported {hooked}, which must be imported inside a kernel")
     keep_out_of_collections()
     signal.signal(signal.SIGCHLD, lambda *_: _reap())  # kernels' CPU time counts as ours
-    listener = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
-    listener.bind(address)
-    listener.listen(16)
-    print("ready", flush=True)
+    listener = socket.socket(fileno=listening)
     # The caller holds our stdin: when it closes (or the caller dies), stop serving.
     import selectors
 
@@ -175,18 +171,6 @@ def forkable(argv: list[str]) -> bool:
     )
 
 
-def _connect(connection: socket.socket, address: str, wait_s: float = 120.0) -> None:
-    """Connect to the server, waiting while it is still importing (no socket yet)."""
-    deadline = time.monotonic() + wait_s
-    while True:
-        try:
-            return connection.connect(address)
-        except (FileNotFoundError, ConnectionRefusedError):
-            if time.monotonic() > deadline:
-                raise RuntimeError(f"no kernel fork server answers at {address}") from None
-            time.sleep(0.05)
-
-
 def forked_kernel(cmd: list[str], options: dict) -> ForkedKernel | None:
     """A kernel for ``cmd``, forked by the running server; None where it must be launched
     the ordinary way (no server, another command, or streams the caller wants to hold).
@@ -208,12 +192,20 @@ def forked_kernel(cmd: list[str], options: dict) -> ForkedKernel | None:
     env = dict(options.get("env") or os.environ)
     cwd = str(options.get("cwd") or os.getcwd())
     request = {"argv": list(cmd), "env": env, "cwd": cwd, "quiet": quiet}
-    with socket.socket(socket.AF_UNIX, socket.SOCK_STREAM) as connection:
-        _connect(connection, os.environ[SERVER])
-        stream = connection.makefile("rwb")
-        stream.write(json.dumps(request).encode() + b"\n")
-        stream.flush()
-        return ForkedKernel(int(stream.readline()), cwd)
+    address = os.environ[SERVER]
+    try:
+        with socket.socket(socket.AF_UNIX, socket.SOCK_STREAM) as connection:
+            connection.connect(address)  # waits in the queue while the server imports
+            stream = connection.makefile("rwb")
+            stream.write(json.dumps(request).encode() + b"\n")
+            stream.flush()
+            answer = stream.readline()
+    except OSError as error:
+        answer = str(error).encode()
+    if not answer.strip().isdigit():
+        said = answer.decode().strip() or "it hung up; its error is printed above"
+        raise RuntimeError(f"no kernel fork server answers at {address} ({said})")
+    return ForkedKernel(int(answer), cwd)
 
 
 class ForkServer:
@@ -223,20 +215,15 @@ class ForkServer:
     def __init__(self) -> None:
         self.folder = tempfile.TemporaryDirectory(prefix="thandle-kernels-")
         self.address = os.path.join(self.folder.name, "server")
-        self.process = subprocess.Popen(
-            [sys.executable, __file__, "--serve", self.address], stdin=subprocess.PIPE, stdout=subprocess.PIPE
-        )
-        self._ready = False
+        with socket.socket(socket.AF_UNIX, socket.SOCK_STREAM) as listener:
+            listener.bind(self.address)
+            listener.listen(16)
+            self.process = subprocess.Popen(
+                [sys.executable, __file__, "--serve", str(listener.fileno())],
+                stdin=subprocess.PIPE,
+                pass_fds=(listener.fileno(),),
+            )
         os.environ[SERVER] = self.address
-
-    def wait_ready(self) -> ForkServer:
-        """Return once the server has imported the libraries and takes requests."""
-        if not self._ready:
-            said = self.process.stdout.readline()
-            if said.strip() != b"ready":
-                raise RuntimeError(f"the kernel fork server did not start (it said {said!r})")
-            self._ready = True
-        return self
 
     def close(self) -> None:
         """Stop serving; kernels still running keep running until they are shut down."""
@@ -277,4 +264,4 @@ def reader_environment() -> dict[str, str]:
 
 
 if __name__ == "__main__" and sys.argv[1:2] == ["--serve"]:
-    _serve(sys.argv[2])
+    _serve(int(sys.argv[2]))

@@ -7,6 +7,7 @@ address are set in the environment of the process that starts the kernels.
 from __future__ import annotations
 
 import json
+import os
 import subprocess
 import sys
 from pathlib import Path
@@ -65,7 +66,7 @@ from kernel_forkserver import ForkServer, use_forked_kernels
 
 use_forked_kernels({spec!r})
 probes = json.loads({probes!r})
-server = ForkServer().wait_ready()
+server = ForkServer()
 results = {{"server_pid": server.process.pid}}
 runs = [(name, False) for name in probes]
 runs += [(name, True) for name, (_, _, forks) in probes.items() for _ in range(forks)]
@@ -169,7 +170,7 @@ from kernel_forkserver import ForkServer, use_forked_kernels
 from nbval.kernel import RunningKernel
 
 use_forked_kernels({spec!r})
-server = ForkServer().wait_ready()
+server = ForkServer()
 kernel = RunningKernel("python3", cwd={cwd!r})   # as nbval starts a chapter's kernel
 kernel.kc.execute("import os, sys\\n"
                   "print(os.getppid(), os.readlink('/proc/self/fd/2'), 'numpy' in sys.modules)")
@@ -225,3 +226,47 @@ def test_no_kernel_starts_where_kernels_are_refused(tmp_path):
 )
 def test_only_this_pythons_ipykernel_is_forked(argv, expected):
     assert forkable(argv) is expected
+
+
+def test_a_stopped_server_is_named_in_the_error(monkeypatch):
+    """A kernel asked of a server that has stopped fails at once, saying where it asked."""
+    from kernel_forkserver import SERVER, ForkServer, forked_kernel
+
+    monkeypatch.delenv("THANDLE_REFUSE_KERNELS", raising=False)
+    server = ForkServer()
+    try:
+        server.process.kill()
+        server.process.wait()
+        with pytest.raises(RuntimeError, match="no kernel fork server answers at .*server"):
+            forked_kernel([sys.executable, "-m", "ipykernel_launcher", "-f", "x.json"], {})
+        assert os.environ[SERVER] == server.address
+    finally:
+        server.close()
+
+
+def test_a_server_that_stops_before_answering_is_named_in_the_error(monkeypatch, tmp_path):
+    import socket
+    import threading
+
+    from kernel_forkserver import SERVER, forked_kernel
+
+    address = str(tmp_path / "server")
+    listener = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
+    listener.bind(address)
+    listener.listen(1)
+
+    def hang_up_after_the_request():
+        connection, _ = listener.accept()
+        with connection, connection.makefile("rb") as stream:
+            stream.readline()
+
+    hang_up = threading.Thread(target=hang_up_after_the_request)
+    hang_up.start()
+    monkeypatch.setenv(SERVER, address)
+    monkeypatch.delenv("THANDLE_REFUSE_KERNELS", raising=False)
+    try:
+        with pytest.raises(RuntimeError, match="no kernel fork server answers at .*it hung up"):
+            forked_kernel([sys.executable, "-m", "ipykernel_launcher", "-f", "x.json"], {})
+    finally:
+        hang_up.join()
+        listener.close()

@@ -25,7 +25,8 @@ def pytest_nbval_probes(path, notebook):
 
     return [Probe("after-first", "print('x=%d y=%s' % (x, 'y' in dir()))", sees_x_only, after_cell=1),
             Probe("at-end", "print(y)", lambda text, fresh: None),
-            Probe("must-fail", "print(1)", wrong)]
+            Probe("must-fail", "print(1)", wrong),
+            Probe("raises", "print('before'); 1 / 0", lambda text, fresh: None)]
 """
 
 
@@ -72,6 +73,8 @@ def test_outputs_recorded_probes_run_in_the_live_kernel(tmp_path):
     assert "probe after-first PASSED" in out, out
     assert "probe at-end PASSED" in out, out
     assert "probe must-fail FAILED" in out, out
+    assert "probe raises FAILED" in out and "probe raises raised in the kernel" in out, out
+    assert "ZeroDivisionError" in out, out
     # the probe placed after the first code cell ran before the second cell
     assert out.index("probe after-first") < out.index("Cell 1 PASSED"), out
     recorded = json.loads((build / "nbval-outputs" / "t.json").read_text())
