@@ -56,7 +56,7 @@ book: $(STAMP) $(ASSETS) conf.py
 	$(SPHINX_ENV) $(BIN)/sphinx-build -b html -j $(BUILD_JOBS) -W --keep-going -q -d _build/.doctrees . $(HTML)
 	@echo "The book: $(CURDIR)/$(HTML)/index.html"
 
-fill: $(STAMP)
+fill: $(STAMP) conf.py
 	$(BIN)/python tools/execute_chapters.py --jobs $(BUILD_JOBS)
 
 # The whole book as one PDF (Jupyter Book's LaTeX builder, XeLaTeX; needs Debian's TeX
@@ -64,7 +64,7 @@ fill: $(STAMP)
 # (_build/pdf). The PDF is copied to _build/latex and into the HTML site, where every
 # page's download button links it (from the next `make book` on). LATEXMKOPTS=-xelatex:
 # latexmk's XeLaTeX passes write .xdv files and xdvipdfmx makes the PDF once, at the end.
-pdf: $(STAMP) $(ASSETS) $(EXPLORER_DATA)
+pdf: $(STAMP) $(ASSETS) $(EXPLORER_DATA) conf.py
 	@mkdir -p _build/latex $(HTML)
 	$(BIN)/python tools/execute_chapters.py --jobs $(BUILD_JOBS)
 	$(SPHINX_ENV) LATEXMKOPTS=-xelatex $(BIN)/jupyter-book build --builder pdflatex --path-output _build/pdf \

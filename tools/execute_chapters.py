@@ -2,7 +2,7 @@
 
 `make book` runs this before Sphinx, which then executes no chapter (docs/architecture.md,
 "How a chapter becomes a page"). A chapter runs as myst-nb's cache mode would run it
-(nbclient in the notebook's folder, with ``_config.yml``'s timeout and ``allow_errors``) and
+(nbclient in the notebook's folder, with the timeout and ``allow_errors`` of ``conf.py``) and
 is stored as myst-nb stores it (jupyter-cache), its printed text joined into one output per
 stream (:func:`merge_stream_chunks`). It is stale when the cache has no run of its source
 or when what its last run imported changed (``tools/chapter_deps.py``). Kernels are forked
@@ -20,6 +20,7 @@ import argparse
 import datetime as dt
 import json
 import os
+import runpy
 import sys
 import time
 from concurrent.futures import ProcessPoolExecutor, as_completed
@@ -43,6 +44,8 @@ SYMPY_CACHE_SIZE = 100_000
 #: picked for it; the chapter then runs once more, with new ports, before it counts as failed.
 KERNEL_START_FAILED = "Kernel died before replying to kernel_info"
 KERNEL_START_ATTEMPTS = 2
+#: Set in the book's kernels: the exercises display their page specs (thandle._page_checks.PAGE_ENV).
+PAGE_ENV = "THANDLE_PAGE_EXERCISES"
 
 
 def log_execution(chapter: str, by: str, log: Path = EXECUTIONS_LOG) -> None:
@@ -53,17 +56,11 @@ def log_execution(chapter: str, by: str, log: Path = EXECUTIONS_LOG) -> None:
 
 
 def book_config(root: Path = ROOT) -> dict:
-    """The execution settings of ``_config.yml``, with Jupyter Book's defaults."""
-    import yaml
-
-    execute = (yaml.safe_load((root / "_config.yml").read_text(encoding="utf-8")) or {}).get("execute") or {}
-    return {
-        "mode": execute.get("execute_notebooks", "auto"),
-        "cache": root / execute.get("cache", "_build/.jupyter_cache"),
-        "timeout": execute.get("timeout", 30),
-        "allow_errors": execute.get("allow_errors", False),
-        "in_temp": execute.get("run_in_temp", False),
-    }
+    """myst-nb's execution settings, ``nb_execution_<key>``, as Sphinx reads them from the
+    ``conf.py`` that ``jupyter-book config sphinx`` writes from ``_config.yml``."""
+    conf = runpy.run_path(str(root / "conf.py"))
+    settings = {key: conf[f"nb_execution_{key}"] for key in ("mode", "timeout", "allow_errors", "in_temp")}
+    return {**settings, "cache": root / conf["nb_execution_cache_path"]}
 
 
 def cell_times(notebook) -> list[dict]:
@@ -105,12 +102,6 @@ def merge_stream_chunks(notebook) -> None:
         cell["outputs"] = merged
 
 
-def _start_worker() -> None:
-    """Pool initializer: this worker's kernels display the exercises' page specs (for the
-    answer boxes, ``thandle/_page_checks.py``); set here, so a caller keeps its environment."""
-    os.environ["THANDLE_PAGE_EXERCISES"] = "1"
-
-
 def execute_one(path: str, cwd: str, timeout, allow_errors: bool) -> dict:
     """Worker: execute one notebook with nbclient, then :data:`~chapter_deps.PROBE` for the
     modules it imported; the notebook is None when a cell failed (``error`` says why)."""
@@ -129,7 +120,7 @@ def execute_one(path: str, cwd: str, timeout, allow_errors: bool) -> dict:
             resources={"metadata": {"path": cwd}},
         )
         try:
-            client.execute()
+            client.execute(env={**os.environ, PAGE_ENV: "1"})
         except Exception as failure:  # nbclient's CellExecutionError names the cell and its traceback
             error = f"{type(failure).__name__}: {failure}"
         if error is None or KERNEL_START_FAILED not in error:
@@ -190,15 +181,14 @@ def _stale(chapters, records, cache, force) -> list[Path]:
 
     stale = []
     for path in chapters:
-        chapter, previous = str(path.relative_to(ROOT)), records.get(str(path.relative_to(ROOT)))
+        chapter = str(path.relative_to(ROOT))
         try:
             cached = cache.match_cache_notebook(nbformat.read(str(path), as_version=4))
         except KeyError:
             cached = None
+        previous = records.get(chapter)
         if cached is not None and (force or not is_current(previous)):
             why = "forced" if force else "no record" if previous is None else "dependencies changed"
-            if not force and previous is not None and previous["hash"] is None:
-                why = "a module came from elsewhere"
             print(f"execute_chapters: dropping the cached {chapter} ({why})")
             cache.remove_cache(cached.pk)
             cached = None
@@ -227,9 +217,7 @@ def _fill(args, config: dict) -> int:
     times = json.loads(TIMES_FILE.read_text()) if TIMES_FILE.is_file() else {}
     stale.sort(key=lambda p: expected_cost(p, times), reverse=True)
     failures, start = [], time.perf_counter()
-    with ProcessPoolExecutor(
-        max_workers=max(1, min(args.jobs, len(stale))), initializer=_start_worker
-    ) as pool:
+    with ProcessPoolExecutor(max_workers=max(1, min(args.jobs, len(stale)))) as pool:
         futures = {
             pool.submit(execute_one, str(p), str(p.parent), config["timeout"], config["allow_errors"]): p
             for p in stale

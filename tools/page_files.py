@@ -32,7 +32,6 @@ from pathlib import Path
 from compat import parallel_safe
 from docutils import nodes
 
-PAGE_ENV = "THANDLE_PAGE_EXERCISES"  # thandle._page_checks.PAGE_ENV
 SPEC_CLASS = "thandle-exercise-spec"  # thandle._page_checks.SPEC_CLASS
 EXPLORER = 'class="thandle-static-explorer"'
 FLIP3D = 'class="thandle-flip3d"'

@@ -88,7 +88,7 @@ def classic_script(data: dict, ui_file: str = "thandle-explorer.mjs") -> str:
 
 def still_picture() -> bytes:
     """PNG of the explorer's starting handle (the book's) at t = 0, spun as the explorer starts it."""
-    import base64
+    from print_fixes import still_frame
 
     from thandle import THandle
     from thandle.plotting.animation import animation_html, spin_funcanimation
@@ -96,9 +96,8 @@ def still_picture() -> bytes:
     views = explorer_model.explorer_views()  # the sliders' starting values
     handle = THandle.from_ratios(views.body.a, views.body.b)
     anim = spin_funcanimation(handle, views.motion.omega0, 2.0 * views.motion.flip_interval, frames=2, dpi=80)
-    page = animation_html(anim, alt="The T-handle at t = 0.", frame_format="png")
-    frame = re.search(r"data:image/png;base64,([A-Za-z0-9+/=\\\n]+)", page)
-    return base64.b64decode(re.sub(r"[\\\n]", "", frame.group(1)), validate=True)
+    _, picture, _ = still_frame(animation_html(anim, alt="The T-handle at t = 0.", frame_format="png"))
+    return picture
 
 
 def main(target: Path) -> None:

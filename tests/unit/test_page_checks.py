@@ -22,6 +22,7 @@ from thandle import exercises
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "tools"))
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "tests" / "book"))  # nbval_reuse
 
+import execute_chapters  # noqa: E402
 import nbval_reuse  # noqa: E402
 import page_files  # noqa: E402
 
@@ -182,4 +183,4 @@ def test_the_pdf_has_no_answer_box_and_the_html_puts_it_after_the_message():
 
 
 def test_the_extension_and_the_package_agree_on_names():
-    assert page_files.PAGE_ENV == pc.PAGE_ENV and page_files.SPEC_CLASS == pc.SPEC_CLASS
+    assert execute_chapters.PAGE_ENV == pc.PAGE_ENV and page_files.SPEC_CLASS == pc.SPEC_CLASS
