@@ -24,7 +24,7 @@ from __future__ import annotations
 import gc
 from pathlib import Path
 
-from compat import parallel_safe, script_attribute, script_file, script_identity
+from compat import parallel_safe, script_identity
 
 
 def _fix_page(app, pagename, templatename, context, doctree) -> None:
@@ -47,13 +47,12 @@ def _fix_page(app, pagename, templatename, context, doctree) -> None:
 
 WIDGET_VIEW = "application/vnd.jupyter.widget-view+json"
 WIDGET_FILES = ("require.js", "embed-amd.js")
+WIDGET_STATE = "application/vnd.jupyter.widget-state+json"
 
 
 def _is_widget_script(script) -> bool:
-    return (
-        script_file(script) in WIDGET_FILES
-        or script_attribute(script, "type") == "application/vnd.jupyter.widget-state+json"
-    )
+    filename, _, attributes = script_identity(script)
+    return filename.rsplit("/", 1)[-1] in WIDGET_FILES or ("type", WIDGET_STATE) in attributes
 
 
 def _adopt_stray_nodes(app, doctree) -> None:

@@ -15,15 +15,13 @@ entries 1 and 2 are needed (a small book fails without each) and enough.
    ``Domain.merge_domaindata``, whose default raises in a parallel read: it is registered
    again (``add_domain(..., override=True)``) as a subclass that merges nothing.
 3. Objects the libraries document no interface for, each read behind a function here:
-   nbval's test items (:func:`is_nbval_cell`, :func:`nbval_cell`, :func:`nbval_outputs`,
-   :func:`nbval_notebook`, :func:`run_in_nbval_kernel`; ``tests/book/nbval_reuse.py`` runs
-   the harness's probes in nbval's kernel, one execution of every chapter less per
-   `make test`); jupyter_client's ``LocalProvisioner``, whose ``launch_kernel`` the book's
-   provisioner extends and whose ``process``, ``pid``, ``pgid`` and ``cwd`` it sets for a
-   forked kernel (:func:`forked_kernel_provisioner`, the ``process`` a :class:`ForkedKernel`);
-   Python's calls for a fork without exec (:func:`keep_out_of_collections`, ``gc.freeze``;
-   :func:`end_forked_child`, ``os._exit``); the ``filename``, ``priority`` and ``attributes``
-   of the script objects of Sphinx's page context (:func:`script_identity`), so that
+   nbval's test items and kernel (:func:`is_nbval_cell` and the three after it,
+   :func:`run_in_nbval_kernel`), for ``tests/book/nbval_reuse.py``, which runs the harness's
+   probes in nbval's kernel (one execution of every chapter less per `make test`);
+   jupyter_client's ``LocalProvisioner``, whose ``process``, ``pid``, ``pgid`` and ``cwd``
+   the book's provisioner sets for a forked kernel (:func:`adopt_forked_kernel`, the
+   ``process`` a :class:`ForkedKernel`); the ``filename``, ``priority`` and ``attributes`` of
+   the script objects of Sphinx's page context (:func:`script_identity`), so that
    ``tools/book_fixes.py`` can drop sphinx-thebe's duplicate inline script.
 
 The other tools use Sphinx's, docutils' and jupyter-cache's public APIs only.
@@ -31,9 +29,6 @@ The other tools use Sphinx's, docutils' and jupyter-cache's public APIs only.
 
 from __future__ import annotations
 
-import functools
-import gc
-import os
 from importlib.metadata import version
 
 import psutil
@@ -147,21 +142,6 @@ def run_in_nbval_kernel(collector, code: str, timeout: float) -> tuple[list[dict
     return outputs, (tracebacks or [None])[0]
 
 
-def keep_out_of_collections() -> None:
-    """In the fork server, before it forks: leave every object it holds out of the garbage
-    collections of its kernels (``gc.freeze``, which Python documents for a process that
-    forks without exec). The objects live as long as the kernels; without this the fill of
-    every chapter takes about 11 % longer."""
-    gc.freeze()
-
-
-def end_forked_child(status: int) -> None:
-    """End a kernel the fork server forked, with ``status``, without running the server's
-    exit handlers or flushing its buffers a second time (``os._exit``, which Python documents
-    for the child process after a fork)."""
-    os._exit(status)
-
-
 class ForkedKernel(psutil.Process):
     """A kernel that is the fork server's child (the server reaps it), with what
     jupyter_client's provisioner uses of :class:`subprocess.Popen`: psutil's signals and
@@ -177,54 +157,21 @@ class ForkedKernel(psutil.Process):
         return None if self.is_running() else 0
 
 
-@functools.cache
-def forked_kernel_provisioner():
-    """jupyter_client's ``LocalProvisioner``, launching through the book's fork server
-    (``tools/kernel_forkserver.py``) when one runs: it makes the forked kernel its
-    ``process`` (with ``pid``, ``pgid`` and ``cwd``), as its own launch would.
-
-    The class is the ``thandle-forked`` entry point (``compat:ForkedKernelProvisioner`` in
-    ``pyproject.toml``, reached through this module's ``__getattr__``), made when a kernel
-    manager first asks for it, so that Sphinx, which loads this module, does not import
-    jupyter_client.
-    """
-    import kernel_forkserver
-    from jupyter_client.provisioning import LocalProvisioner
-
-    class ForkedKernelProvisioner(LocalProvisioner):
-        async def launch_kernel(self, cmd: list[str], **kwargs):
-            process = kernel_forkserver.forked_kernel(cmd, kwargs)
-            if process is None:
-                return await super().launch_kernel(cmd, **kwargs)
-            check_versions(("jupyter_client",))
-            self.process = process
-            self.pid = self.pgid = process.pid
-            self.cwd = process.cwd
-            return self.connection_info
-
-    return ForkedKernelProvisioner
+def adopt_forked_kernel(provisioner, process: ForkedKernel) -> dict:
+    """Make the forked kernel ``process`` the kernel of jupyter_client's ``LocalProvisioner``
+    ``provisioner``, as the provisioner's own launch would (its ``process``, ``pid``,
+    ``pgid`` and ``cwd``); returns the connection info, what ``launch_kernel`` returns."""
+    check_versions(("jupyter_client",))
+    provisioner.process = process
+    provisioner.pid = provisioner.pgid = process.pid
+    provisioner.cwd = process.cwd
+    return provisioner.connection_info
 
 
-def __getattr__(name: str):
-    if name == "ForkedKernelProvisioner":
-        return forked_kernel_provisioner()
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-
-
-def script_identity(script) -> tuple:
+def script_identity(script) -> tuple[str, int, tuple]:
     """What tells two script entries of Sphinx's page context apart: file (None and "" alike:
-    an inline body), priority and attributes."""
+    an inline body), priority and attributes (sorted (name, value) pairs)."""
     return (script.filename or "", script.priority, tuple(sorted(script.attributes.items())))
-
-
-def script_file(script) -> str:
-    """The file name of a script entry of the page context ("" for an inline script)."""
-    return (script.filename or "").rsplit("/", 1)[-1]
-
-
-def script_attribute(script, name: str):
-    """An attribute of a script entry of the page context (such as its ``type``), or None."""
-    return script.attributes.get(name)
 
 
 def setup(app):

@@ -9,7 +9,7 @@ asked for, in its own session. It never imports ``thandle.plotting`` or
 
 Kernels reach it through jupyter_client's kernel provisioner extension point: the ``python3``
 kernel spec that :func:`use_forked_kernels` writes names the ``thandle-forked`` provisioner
-(``compat.ForkedKernelProvisioner``, ``pyproject.toml``), which asks :func:`forked_kernel`.
+(:class:`ForkedKernelProvisioner`, ``pyproject.toml``), which asks :func:`forked_kernel`.
 Without a server (``THANDLE_KERNEL_SERVER`` unset) kernels start the ordinary way; with
 ``THANDLE_REFUSE_KERNELS=1`` (Sphinx in `make book`) none starts.
 
@@ -21,6 +21,7 @@ preload its own, and it does not find a preload module on the caller's path
 
 from __future__ import annotations
 
+import gc
 import json
 import os
 import signal
@@ -30,7 +31,8 @@ import sys
 import tempfile
 from pathlib import Path
 
-from compat import ForkedKernel, end_forked_child, keep_out_of_collections
+from compat import ForkedKernel, adopt_forked_kernel
+from jupyter_client.provisioning import LocalProvisioner
 
 #: Imported by the server before it forks; each is imported by (nearly) every chapter.
 PRELOAD = (
@@ -90,7 +92,9 @@ def _serve(listening: int) -> None:
     hooked = [name for name in SHELL_HOOKED if name in sys.modules]
     if hooked:
         raise RuntimeError(f"the fork server imported {hooked}, which must be imported inside a kernel")
-    keep_out_of_collections()
+    # Python's documented call before a fork without exec: the kernels' collections leave the
+    # server's objects alone (they live as long as the kernels; without it, the fill takes ~11 % longer).
+    gc.freeze()
     signal.signal(signal.SIGCHLD, lambda *_: _reap())  # kernels' CPU time counts as ours
     listener = socket.socket(fileno=listening)
     # The caller holds our stdin: when it closes (or the caller dies), stop serving.
@@ -159,7 +163,7 @@ def _become_kernel(request: dict, ready: int) -> None:
     finally:
         sys.stdout.flush()
         sys.stderr.flush()
-        end_forked_child(status)
+        os._exit(status)  # Python's exit for a forked child: not the server's exit handlers
 
 
 def forkable(argv: list[str]) -> bool:
@@ -206,6 +210,17 @@ def forked_kernel(cmd: list[str], options: dict) -> ForkedKernel | None:
         said = answer.decode().strip() or "it hung up; its error is printed above"
         raise RuntimeError(f"no kernel fork server answers at {address} ({said})")
     return ForkedKernel(int(answer), cwd)
+
+
+class ForkedKernelProvisioner(LocalProvisioner):
+    """jupyter_client's local provisioner, launching through the fork server when one runs
+    (:func:`forked_kernel`); the ``thandle-forked`` entry point of ``pyproject.toml``."""
+
+    async def launch_kernel(self, cmd: list[str], **kwargs):
+        process = forked_kernel(cmd, kwargs)
+        if process is None:
+            return await super().launch_kernel(cmd, **kwargs)
+        return adopt_forked_kernel(self, process)
 
 
 class ForkServer:
