@@ -43,7 +43,7 @@ conf.py: _config.yml $(STAMP)
 # extensions of tools/ importable, and no kernel allowed (THANDLE_REFUSE_KERNELS): every
 # chapter comes from the execution cache that tools/execute_chapters.py filled, else the
 # build fails (see tools/kernel_forkserver.py).
-SPHINX_ENV := PYTHONPATH=$(CURDIR)/tools$(if $(PYTHONPATH),:$(PYTHONPATH)) JUPYTER_PATH=$(CURDIR)/_build/jupyter THANDLE_REFUSE_KERNELS=1
+SPHINX_ENV := PYTHONPATH=$(CURDIR)/tools$(if $(PYTHONPATH),:$(PYTHONPATH)) JUPYTER_PATH=$(CURDIR)/tools/jupyter THANDLE_REFUSE_KERNELS=1
 
 # The book. tools/execute_chapters.py executes every stale chapter ($(BUILD_JOBS) at a time)
 # into the execution cache (_build/.jupyter_cache); a chapter is stale when its source, a

@@ -8,7 +8,7 @@ asked for, in its own session. It never imports ``thandle.plotting`` or
 ``matplotlib.pyplot``, which hook into the running IPython shell.
 
 Kernels reach it through jupyter_client's kernel provisioner extension point: the ``python3``
-kernel spec that :func:`use_forked_kernels` writes names the ``thandle-forked`` provisioner
+kernel spec that :func:`use_forked_kernels` puts first names the ``thandle-forked`` provisioner
 (:class:`ForkedKernelProvisioner`, ``pyproject.toml``), which asks :func:`forked_kernel`.
 Without a server (``THANDLE_KERNEL_SERVER`` unset) kernels start the ordinary way; with
 ``THANDLE_REFUSE_KERNELS=1`` (Sphinx in `make book`) none starts.
@@ -73,10 +73,10 @@ SHARED_RESULTS = (
 SHELL_HOOKED = ("thandle.plotting", "matplotlib.pyplot")
 INLINE_BACKEND = "module://matplotlib_inline.backend_inline"
 
-PROVISIONER = "thandle-forked"
 SERVER = "THANDLE_KERNEL_SERVER"  # the server's socket
 REFUSE = "THANDLE_REFUSE_KERNELS"
-ROOT = Path(__file__).resolve().parent.parent
+#: The kernel specs of the book's build and tests (``python3``, with the ``thandle-forked`` provisioner).
+KERNEL_SPECS = Path(__file__).resolve().parent / "jupyter"
 
 
 def _serve(listening: int) -> None:
@@ -249,23 +249,11 @@ class ForkServer:
         self.folder.cleanup()
 
 
-def use_forked_kernels(folder: Path = ROOT / "_build" / "jupyter") -> None:
-    """Write the ``python3`` kernel spec that names the provisioner and put it first on
-    ``JUPYTER_PATH``, for this process and the ones it starts."""
-    spec = Path(folder) / "kernels" / "python3" / "kernel.json"
-    spec.parent.mkdir(parents=True, exist_ok=True)
-    spec.write_text(
-        json.dumps(
-            {
-                "argv": [sys.executable, "-m", "ipykernel_launcher", "-f", "{connection_file}"],
-                "display_name": "Python 3 (ipykernel)",
-                "language": "python",
-                "metadata": {"debugger": True, "kernel_provisioner": {"provisioner_name": PROVISIONER}},
-            },
-            indent=1,
-        )
-    )
-    paths = [str(folder), *filter(None, os.environ.get("JUPYTER_PATH", "").split(os.pathsep))]
+def use_forked_kernels() -> None:
+    """Put :data:`KERNEL_SPECS` first on ``JUPYTER_PATH``, for this process and the ones it
+    starts: its ``python3`` kernel spec names the provisioner (jupyter_client runs a spec's
+    ``python`` as the Python that starts the kernel)."""
+    paths = [str(KERNEL_SPECS), *filter(None, os.environ.get("JUPYTER_PATH", "").split(os.pathsep))]
     os.environ["JUPYTER_PATH"] = os.pathsep.join(dict.fromkeys(paths))
 
 

@@ -1,28 +1,16 @@
 """Local Sphinx extension: the files a page needs besides its source.
 
-Sphinx reads a page again when its source or a file noted as its dependency
-(``env.note_dependency``) changed. A chapter that tools/execute_chapters.py executed again
-(a module or data file of ``thandle`` changed, not its source) has a new stamp,
-``_build/.chapter-stamps/<chapter>.stamp``, which is a dependency of its page: Sphinx reads
-exactly the re-executed pages again, from the cache.
-
-Each page loads the scripts and styles of the elements it holds, found by a marker in its
-HTML, served from the book's ``_static/`` (``html_static_path`` in _config.yml); other pages
-load nothing of them. A page whose source holds an element depends on the element's files,
-so that an edit of them rewrites the page and Sphinx copies them anew.
-
-- The static explorer, placed by ``<div class="thandle-static-explorer" ...>`` in a markdown
-  cell: its ES module (``explorer/``) and its data (``_build/explorer-data``, from
-  tools/write_explorer_data.py). Browsers refuse ES modules on a page opened from disk, so an
-  inline script loads the same code as a classic script when the module has not run by then.
-- The 3D view of the tumbling handle (``<div class="thandle-flip3d">``, and in every
-  explorer): a deferred classic script, which loads three.js when a view comes near the screen.
-- The answer box of an auto-checked exercise. In the book's build each checker of
-  :mod:`thandle.exercises` displays the exercise's check as a JSON *page spec* (a hidden
-  ``<script class="thandle-exercise-spec">``; the fill's kernels run with
-  ``THANDLE_PAGE_EXERCISES=1``), and the answer boxes' script (``answer-boxes/``, with the
-  expression parser expr-eval from ``vendor/``) builds the box in its place. In the HTML
-  the spec goes last in its cell's output; every other builder (the PDF) drops it.
+- The chapter's execution stamp, ``_build/.chapter-stamps/<chapter>.stamp``, noted as a
+  dependency of its page (``env.note_dependency``): Sphinx reads exactly the pages that
+  tools/execute_chapters.py executed again, from the cache.
+- The scripts and styles of the elements a page holds (:data:`ELEMENTS`, found by a marker in
+  its HTML), from the book's ``_static/``; a page whose source holds one depends on its files.
+  The static explorer (``<div class="thandle-static-explorer">``) is an ES module with its
+  data; browsers refuse ES modules on a page opened from disk, where its fallback script then
+  loads the same code as a classic script (tools/write_explorer_data.py). The 3D view
+  (``<div class="thandle-flip3d">``, and in every explorer) loads three.js when it comes near
+  the screen. An answer box goes where an exercise's page spec is (thandle/_page_checks.py):
+  last in its cell's output in the HTML (:func:`_place_specs`); other builders drop the spec.
 """
 
 from __future__ import annotations
@@ -35,29 +23,16 @@ from docutils import nodes
 SPEC_CLASS = "thandle-exercise-spec"  # thandle._page_checks.SPEC_CLASS
 EXPLORER = 'class="thandle-static-explorer"'
 FLIP3D = 'class="thandle-flip3d"'
-FALLBACK = """
-window.addEventListener("load", function () {
-  if (window.thandleExplorer) return;
-  var module = document.querySelector('script[type="module"][src*="thandle-explorer.mjs"]');
-  if (!module) return;
-  var script = document.createElement("script");
-  script.src = module.src.replace(/thandle-explorer[.]mjs([?].*)?$/, "thandle-explorer-classic.js");
-  document.head.appendChild(script);
-});
-"""
 
-#: Per element: the markers of the page body (any one), the scripts (file, attributes; None:
-#: the inline body), the style sheets, and the word in a page's source with the folder of
-#: the files the page then depends on.
+#: Per element: the markers of the page body (any one), the scripts (file, attributes), the
+#: style sheets, and the word in a page's source with the folder of the files the page then
+#: depends on.
 ELEMENTS = (
     # before the explorer's module, which uses it
     ((FLIP3D, EXPLORER), (("thandle-flip3d.js", {"defer": "defer"}),), ("thandle-flip3d.css",), None),
     (
         (EXPLORER,),
-        (
-            ("thandle-explorer.mjs", {"type": "module"}),
-            (None, {"body": FALLBACK, "id": "thandle-explorer-fallback"}),
-        ),
+        (("thandle-explorer.mjs", {"type": "module"}), ("thandle-explorer-fallback.js", {})),
         ("thandle-explorer.css",),
         ("thandle-static-explorer", "_build/explorer-data"),
     ),

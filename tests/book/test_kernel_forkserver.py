@@ -64,7 +64,7 @@ sys.path.insert(0, {tools!r})
 import execute_chapters
 from kernel_forkserver import ForkServer, use_forked_kernels
 
-use_forked_kernels({spec!r})
+use_forked_kernels()
 probes = json.loads({probes!r})
 server = ForkServer()
 results = {{"server_pid": server.process.pid}}
@@ -105,8 +105,7 @@ def _probe_notebook(folder: Path, cells) -> Path:
 def _run_script(template, path: Path, **fields):
     """Run ``template`` (filled with the tools folder, ``path``, its folder and ``fields``)
     in a new Python; return the JSON of its last printed line."""
-    spec = str(path.parent / "jupyter")
-    script = template.format(tools=str(TOOLS), path=str(path), cwd=str(path.parent), spec=spec, **fields)
+    script = template.format(tools=str(TOOLS), path=str(path), cwd=str(path.parent), **fields)
     done = subprocess.run(
         [sys.executable, "-c", script], capture_output=True, text=True, timeout=300, cwd=ROOT, check=False
     )
@@ -169,7 +168,7 @@ sys.path.insert(0, {tools!r})
 from kernel_forkserver import ForkServer, use_forked_kernels
 from nbval.kernel import RunningKernel
 
-use_forked_kernels({spec!r})
+use_forked_kernels()
 server = ForkServer()
 kernel = RunningKernel("python3", cwd={cwd!r})   # as nbval starts a chapter's kernel
 kernel.kc.execute("import os, sys\\n"
@@ -202,7 +201,7 @@ sys.path.insert(0, {tools!r})
 import execute_chapters
 from kernel_forkserver import use_forked_kernels
 
-use_forked_kernels({spec!r})
+use_forked_kernels()
 os.environ["THANDLE_REFUSE_KERNELS"] = "1"
 print(json.dumps(execute_chapters.execute_one({path!r}, {cwd!r}, 60, False)["error"]))
 """

@@ -29,7 +29,7 @@ SPHINX = [str(Path(sys.executable).parent / "sphinx-build"), "-W", "--keep-going
 #: The environment `make book` gives Sphinx (see SPHINX_ENV in the Makefile).
 BOOK_ENV = {
     "PYTHONPATH": str(TOOLS),
-    "JUPYTER_PATH": str(ROOT / "_build" / "jupyter"),
+    "JUPYTER_PATH": str(ROOT / "tools" / "jupyter"),
     "THANDLE_REFUSE_KERNELS": "1",
 }
 
