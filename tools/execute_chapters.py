@@ -1,17 +1,13 @@
 """Fill the book's execution cache with every stale chapter, several at a time.
 
-`make book` runs this before Sphinx, which then executes no chapter (docs/architecture.md,
-"How a chapter becomes a page"). A chapter runs as myst-nb's cache mode would run it
-(nbclient in the notebook's folder, with the timeout and ``allow_errors`` of ``conf.py``) and
-is stored as myst-nb stores it (jupyter-cache), its printed text joined into one output per
-stream (:func:`merge_stream_chunks`). It is stale when the cache has no run of its source
-or when what its last run imported changed (``tools/chapter_deps.py``). Kernels are forked
-from a warm server (``tools/kernel_forkserver.py``; ``--no-fork``: started from nothing).
-
-Written beside the cache, under ``_build``: the dependency records, a stamp per executed
-chapter (``tools/page_files.py``), one line per execution in ``executions.log``
-(``make test`` counts them) and per-cell times in ``execution-times.json`` (``make bench``).
-A failing cell prints its traceback and makes the command exit 1; the other chapters run.
+`make book` runs this before Sphinx, which then executes no chapter. docs/architecture.md,
+"How a chapter becomes a page", tells how a chapter is run (as myst-nb's cache mode would run
+it, in kernels forked by tools/kernel_forkserver.py; ``--no-fork``: started from nothing),
+stored (its printed text joined by :func:`merge_stream_chunks`) and found stale
+(tools/chapter_deps.py). Written under ``_build``: the dependency records, a stamp per executed
+chapter (tools/page_files.py), a line per execution in ``executions.log`` (``make test`` counts
+them) and per-cell times in ``execution-times.json`` (``make bench``). A failing cell prints
+its traceback and makes the command exit 1; the other chapters run.
 """
 
 from __future__ import annotations

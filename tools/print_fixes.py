@@ -31,6 +31,10 @@ from thandle.explorer_model import SLIDERS
 logger = logging.getLogger(__name__)
 
 PDF_NAME = "thandle-book.pdf"
+INTERACTIVE_NOTE = (
+    "An interactive element of the HTML version of the book is not printed here; "
+    "it runs in the HTML pages and in the live notebook."
+)
 
 # matplotlib's to_jshtml breaks the base64 into lines ending in a backslash
 _FRAME = re.compile(r"data:image/(png|jpeg);base64,([A-Za-z0-9+/=\\\n]+)")
@@ -72,15 +76,7 @@ def _print_animations(app, doctree, docname) -> None:
         found = still_frame(raw.astext())
         if found is None:
             # Some other HTML output of a cell (an interactive element): say so.
-            note = nodes.paragraph(
-                "",
-                "",
-                nodes.emphasis(
-                    text="An interactive element of the HTML version of the book is not printed here; "
-                    "it runs in the HTML pages and in the live notebook."
-                ),
-            )
-            raw.replace_self(note)
+            raw.replace_self(_note(INTERACTIVE_NOTE))
             logger.info("print_fixes: an HTML output of %s replaced by a note in the PDF", docname)
             continue
         ext, data, alt = found
@@ -93,13 +89,12 @@ def _print_still(raw, outdir: Path, name: str, data: bytes, alt: str, what: str)
     sentence: it is a still of ``what``, which plays in the HTML book, then ``alt``."""
     (outdir / name).write_bytes(data)
     image = nodes.image(uri=name, alt=alt, candidates={"*": name}, width="80%")
-    note = nodes.paragraph(
-        "",
-        "",
-        nodes.emphasis(text=f"Still frame of {what}, which plays in the HTML version of the book. "),
-        nodes.Text(alt),
-    )
+    note = _note(f"Still frame of {what}, which plays in the HTML version of the book. ", alt)
     raw.replace_self(nodes.container("", image, note, classes=["printed-animation"]))
+
+
+def _note(emphasized: str, text: str = "") -> nodes.paragraph:
+    return nodes.paragraph("", "", nodes.emphasis(text=emphasized), *([nodes.Text(text)] if text else []))
 
 
 FLIP3D_MARKER = 'class="thandle-flip3d"'
