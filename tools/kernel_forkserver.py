@@ -141,7 +141,6 @@ def _become_kernel(request: dict, ready: int) -> None:
         os.dup2(devnull, 0)
         if request["quiet"]:
             os.dup2(devnull, 2)
-        os.dup2(2, 1)  # the server's stdout is its caller's pipe, not the kernel's
         os.close(devnull)
         os.chdir(request["cwd"])
         os.environ.clear()

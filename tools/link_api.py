@@ -55,15 +55,8 @@ def role(module_name: str, name: str) -> str:
 def link_chapter(path: Path) -> bool:
     """Write or refresh the chapter's links cell; True when the notebook changed."""
     nb = nbformat.read(path, as_version=4)
-    names, first_import = [], None
-    for index, cell in enumerate(nb.cells):
-        if cell.cell_type != "code":
-            continue
-        found = imported_names(cell.source)
-        if found and first_import is None:
-            first_import = index
-        names += [n for n in found if n not in names]
-    existing = [i for i, c in enumerate(nb.cells) if TAG in c.get("metadata", {}).get("tags", [])]
+    found = [(i, imported_names(cell.source)) for i, cell in enumerate(nb.cells) if cell.cell_type == "code"]
+    names = list(dict.fromkeys(name for _, imported in found for name in imported))
     if not names:
         return False
     text = (
@@ -72,15 +65,13 @@ def link_chapter(path: Path) -> bool:
         + ", ".join(role(module_name, name) for module_name, name in names)
         + "."
     )
-    if existing:
-        cell = nb.cells[existing[0]]
-        if cell.source == text:
-            return False
-        cell.source = text
-    else:
-        cell = nbformat.v4.new_markdown_cell(text, id=uuid.uuid4().hex[:8])
-        cell.metadata["tags"] = [TAG]
-        nb.cells.insert(first_import + 1, cell)
+    cell = next((c for c in nb.cells if TAG in c.get("metadata", {}).get("tags", [])), None)
+    if cell is not None and cell.source == text:
+        return False
+    if cell is None:
+        cell = nbformat.v4.new_markdown_cell(id=uuid.uuid4().hex[:8], metadata={"tags": [TAG]})
+        nb.cells.insert(next(i for i, imported in found if imported) + 1, cell)
+    cell.source = text
     nbformat.write(nb, path)
     return True
 

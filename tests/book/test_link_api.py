@@ -31,3 +31,18 @@ def test_a_links_cell_missing_a_name_is_rewritten(tmp_path):
     nbformat.write(notebook, copy)
     assert link_api.link_chapter(copy)
     assert not link_api.link_chapter(copy)
+
+
+def test_a_chapter_without_a_links_cell_gets_it_after_its_first_import(tmp_path):
+    chapter = toc_notebooks()[-1]
+    notebook = nbformat.read(chapter, as_version=4)
+    place = next(i for i, c in enumerate(notebook.cells) if link_api.TAG in c.metadata.get("tags", []))
+    links = notebook.cells.pop(place)
+    copy = tmp_path / chapter.name
+    nbformat.write(notebook, copy)
+    assert link_api.link_chapter(copy)
+    written = nbformat.read(copy, as_version=4).cells
+    assert written[place].source == links.source and written[place].metadata["tags"] == [link_api.TAG]
+    code = [(i, c.source) for i, c in enumerate(written) if c.cell_type == "code"]
+    importing = [i for i, source in code if link_api.imported_names(source)]
+    assert importing[0] == place - 1, "not right after the first cell that imports from thandle"
