@@ -18,17 +18,19 @@ entries 1 and 2 are needed (a small book fails without each) and enough.
    nbval's test items and kernel (:func:`is_nbval_cell` and the three after it,
    :func:`run_in_nbval_kernel`), for ``tests/book/nbval_reuse.py``, which runs the harness's
    probes in nbval's kernel (one execution of every chapter less per `make test`);
-   jupyter_client's ``LocalProvisioner``, whose ``process``, ``pid``, ``pgid`` and ``cwd``
-   the book's provisioner sets for a forked kernel (:func:`adopt_forked_kernel`, the
-   ``process`` a :class:`ForkedKernel`); the ``filename``, ``priority`` and ``attributes`` of
-   the script objects of Sphinx's page context (:func:`script_identity`), so that
-   ``tools/book_fixes.py`` can drop sphinx-thebe's duplicate inline script.
+   jupyter_client's ``LocalProvisioner``, whose ``launch_kernel`` the book's provisioner
+   extends and whose ``process``, ``pid``, ``pgid`` and ``cwd`` it sets for a forked kernel
+   (:func:`forked_kernel_provisioner`, the ``process`` a :class:`ForkedKernel`); the
+   ``filename``, ``priority`` and ``attributes`` of the script objects of Sphinx's page
+   context (:func:`script_identity`), so that ``tools/book_fixes.py`` can drop sphinx-thebe's
+   duplicate inline script.
 
 The other tools use Sphinx's, docutils' and jupyter-cache's public APIs only.
 """
 
 from __future__ import annotations
 
+import functools
 from importlib.metadata import version
 
 import psutil
@@ -157,15 +159,38 @@ class ForkedKernel(psutil.Process):
         return None if self.is_running() else 0
 
 
-def adopt_forked_kernel(provisioner, process: ForkedKernel) -> dict:
-    """Make the forked kernel ``process`` the kernel of jupyter_client's ``LocalProvisioner``
-    ``provisioner``, as the provisioner's own launch would (its ``process``, ``pid``,
-    ``pgid`` and ``cwd``); returns the connection info, what ``launch_kernel`` returns."""
-    check_versions(("jupyter_client",))
-    provisioner.process = process
-    provisioner.pid = provisioner.pgid = process.pid
-    provisioner.cwd = process.cwd
-    return provisioner.connection_info
+@functools.cache
+def forked_kernel_provisioner():
+    """jupyter_client's ``LocalProvisioner``, launching through the book's fork server when one
+    runs (``kernel_forkserver.forked_kernel``): the forked kernel becomes its ``process``, with
+    ``pid``, ``pgid`` and ``cwd``, as the provisioner's own launch would set them.
+
+    The class is the ``thandle-forked`` entry point (``compat:ForkedKernelProvisioner`` in
+    ``pyproject.toml``, reached through this module's ``__getattr__``), made when a kernel
+    manager first asks for it, so that Sphinx, which loads this module, does not import
+    jupyter_client.
+    """
+    import kernel_forkserver
+    from jupyter_client.provisioning import LocalProvisioner
+
+    class ForkedKernelProvisioner(LocalProvisioner):
+        async def launch_kernel(self, cmd: list[str], **kwargs):
+            process = kernel_forkserver.forked_kernel(cmd, kwargs)
+            if process is None:
+                return await super().launch_kernel(cmd, **kwargs)
+            check_versions(("jupyter_client",))
+            self.process = process
+            self.pid = self.pgid = process.pid
+            self.cwd = process.cwd
+            return self.connection_info
+
+    return ForkedKernelProvisioner
+
+
+def __getattr__(name: str):
+    if name == "ForkedKernelProvisioner":
+        return forked_kernel_provisioner()
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
 def script_identity(script) -> tuple[str, int, tuple]:

@@ -9,7 +9,7 @@ asked for, in its own session. It never imports ``thandle.plotting`` or
 
 Kernels reach it through jupyter_client's kernel provisioner extension point: the ``python3``
 kernel spec that :func:`use_forked_kernels` puts first names the ``thandle-forked`` provisioner
-(:class:`ForkedKernelProvisioner`, ``pyproject.toml``), which asks :func:`forked_kernel`.
+(``compat.ForkedKernelProvisioner``, ``pyproject.toml``), which asks :func:`forked_kernel`.
 Without a server (``THANDLE_KERNEL_SERVER`` unset) kernels start the ordinary way; with
 ``THANDLE_REFUSE_KERNELS=1`` (Sphinx in `make book`) none starts.
 
@@ -31,8 +31,7 @@ import sys
 import tempfile
 from pathlib import Path
 
-from compat import ForkedKernel, adopt_forked_kernel
-from jupyter_client.provisioning import LocalProvisioner
+from compat import ForkedKernel
 
 #: Imported by the server before it forks; each is imported by (nearly) every chapter.
 PRELOAD = (
@@ -209,17 +208,6 @@ def forked_kernel(cmd: list[str], options: dict) -> ForkedKernel | None:
         said = answer.decode().strip() or "it hung up; its error is printed above"
         raise RuntimeError(f"no kernel fork server answers at {address} ({said})")
     return ForkedKernel(int(answer), cwd)
-
-
-class ForkedKernelProvisioner(LocalProvisioner):
-    """jupyter_client's local provisioner, launching through the fork server when one runs
-    (:func:`forked_kernel`); the ``thandle-forked`` entry point of ``pyproject.toml``."""
-
-    async def launch_kernel(self, cmd: list[str], **kwargs):
-        process = forked_kernel(cmd, kwargs)
-        if process is None:
-            return await super().launch_kernel(cmd, **kwargs)
-        return adopt_forked_kernel(self, process)
 
 
 class ForkServer:
