@@ -31,7 +31,7 @@ $(ASSETS): $(STAMP) tools/fetch_assets.py
 
 # The static explorer's constants and region map, written from thandle itself (the pages
 # that hold an explorer note these files as dependencies: tools/page_files.py).
-$(EXPLORER_DATA): $(STAMP) tools/write_explorer_data.py $(wildcard explorer/*.mjs thandle/*.py thandle/plotting/*.py)
+$(EXPLORER_DATA): $(STAMP) tools/write_explorer_data.py tools/print_fixes.py $(wildcard explorer/*.mjs thandle/*.py thandle/plotting/*.py)
 	$(BIN)/python tools/write_explorer_data.py $(dir $@)
 
 # Jupyter Book's Sphinx configuration, written from _config.yml by `jupyter-book config
@@ -64,9 +64,8 @@ fill: $(STAMP) conf.py
 # (_build/pdf). The PDF is copied to _build/latex and into the HTML site, where every
 # page's download button links it (from the next `make book` on). LATEXMKOPTS=-xelatex:
 # latexmk's XeLaTeX passes write .xdv files and xdvipdfmx makes the PDF once, at the end.
-pdf: $(STAMP) $(ASSETS) $(EXPLORER_DATA) conf.py
+pdf: $(STAMP) $(ASSETS) $(EXPLORER_DATA) fill
 	@mkdir -p _build/latex $(HTML)
-	$(BIN)/python tools/execute_chapters.py --jobs $(BUILD_JOBS)
 	$(SPHINX_ENV) LATEXMKOPTS=-xelatex $(BIN)/jupyter-book build --builder pdflatex --path-output _build/pdf \
 	    --warningiserror --nitpick --keep-going --quiet .
 	cp _build/pdf/_build/latex/thandle-book.pdf _build/latex/thandle-book.pdf
