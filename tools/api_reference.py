@@ -1,12 +1,10 @@
 """Local Sphinx extension: the book's API reference, one page per public module of thandle.
 
-At ``config-inited`` (before sphinx-external-toc resolves the glob ``api/thandle*`` of
-``_toc.yml``) it writes ``api/<module>.md`` for the package and each module whose dotted
-name has no part starting with ``_``, and removes stale pages; they are ignored by git.
-A page is one ``automodule``: the docstring, autosummary tables, then the entries of the
-classes and functions (``:members:``, in the order of ``__all__``) and of the data
-(``autodata``, without their values). A name a package re-exports from a public module
-is documented there only (:func:`home`): refer to ``thandle.bodies.THandle``, not
+At ``config-inited``, before sphinx-external-toc resolves ``_toc.yml``'s glob ``api/thandle*``,
+it writes ``api/<module>.md`` (ignored by git) for the package and each public module, and
+removes stale pages. A page is one ``automodule``: autosummary tables, the classes and
+functions in the order of ``__all__``, then the data. A name a package re-exports is
+documented where it is defined only (:func:`home`): ``thandle.bodies.THandle``, not
 ``thandle.THandle``.
 """
 
@@ -16,7 +14,7 @@ import pkgutil
 import re
 from pathlib import Path
 
-from compat import parallel_safe
+from compat import PARALLEL_SAFE
 
 PACKAGE = "thandle"
 EXTRA = (
@@ -106,4 +104,4 @@ def setup(app):
     # Before sphinx-external-toc (priority 900) resolves the toc's glob; before napoleon (500).
     app.connect("config-inited", lambda app, config: write_pages(app.srcdir), priority=100)
     app.connect("autodoc-process-docstring", _drop_type_docstring, priority=400)
-    return parallel_safe()
+    return PARALLEL_SAFE

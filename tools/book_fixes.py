@@ -1,22 +1,17 @@
 """Local Sphinx extension: small fixes so the built pages load cleanly offline, and build fast.
 
-- sphinx-thebe 0.3 registers its inline configuration script twice under Jupyter Book 1
-  (the browser reports "Identifier 'THEBE_JS_URL' has already been declared"): the
-  duplicate is dropped. pydata-sphinx-theme logs "Got invalid theme mode" unless a default
-  colour mode is set: the book uses the reader's ("auto").
-- A live ipywidgets explorer's output is hidden in the static page (``remove-output``: a
-  slider without a kernel would be a dead control), but myst-nb still embeds the widget
-  state and manager; on a page that shows no widget view they are dropped.
-- The repository, Binder and live-code buttons are shown only when ``repository.url`` of
-  ``_config.yml`` is set (:func:`_repository_buttons`): without it they would lead nowhere.
-- myst-parser's ``eval-rst`` block (every API page is one) leaves the nodes below its
-  top-level ones pointing at a scratch document, so each pickled doctree carried a second
-  copy of the page: :func:`_adopt_stray_nodes` sets every node's ``document`` to the page's.
-- Sphinx never deletes the page of a removed or renamed chapter: :func:`_remove_stale_pages`
-  deletes each ``.html`` that no source document of the book writes.
-- :data:`GC_THRESHOLDS` (``gc.set_threshold``, before Sphinx starts its workers): a build
-  makes millions of objects that live until it ends, which the default thresholds of the
-  garbage collector walk again and again (the book's Sphinx step: 21.5 s instead of 27.2 s).
+- :func:`_fix_page`: sphinx-thebe 0.3 registers its inline script twice under Jupyter Book 1
+  (the browser: "Identifier 'THEBE_JS_URL' has already been declared"); pydata-sphinx-theme
+  logs "Got invalid theme mode" without a default mode (the reader's, "auto"); a page that
+  shows no widget view (a live explorer's output is removed: it would be a dead control) loses
+  the widget state and manager myst-nb still embeds.
+- :func:`_repository_buttons`: the repository, Binder and live-code buttons only when
+  ``repository.url`` of ``_config.yml`` is set; without it they would lead nowhere.
+- :func:`_adopt_stray_nodes`: myst-parser's ``eval-rst`` block (every API page) leaves nodes
+  pointing at a scratch document, so each pickled doctree carried a second copy of the page.
+- :func:`_remove_stale_pages`: Sphinx never deletes the page of a removed or renamed chapter.
+- :data:`GC_THRESHOLDS`: a build makes millions of objects that live until it ends, which the
+  default thresholds walk again and again (the book's Sphinx step: 21.5 s instead of 27.2 s).
 """
 
 from __future__ import annotations
@@ -24,7 +19,7 @@ from __future__ import annotations
 import gc
 from pathlib import Path
 
-from compat import parallel_safe, script_identity
+from compat import PARALLEL_SAFE, script_identity
 
 
 def _fix_page(app, pagename, templatename, context, doctree) -> None:
@@ -33,14 +28,10 @@ def _fix_page(app, pagename, templatename, context, doctree) -> None:
     scripts = context.get("script_files")
     if not scripts:
         return
-    seen, unique = set(), []
+    unique = {}  # the duplicate differs only in filename None versus "" (no file, inline body)
     for script in scripts:
-        # The duplicate differs only in filename None versus "" (no file, inline body).
-        key = script_identity(script)
-        if key not in seen:
-            seen.add(key)
-            unique.append(script)
-    scripts[:] = unique
+        unique.setdefault(script_identity(script), script)
+    scripts[:] = unique.values()
     if WIDGET_VIEW not in context.get("body", ""):
         scripts[:] = [s for s in scripts if not _is_widget_script(s)]
 
@@ -91,4 +82,4 @@ def setup(app):
     app.connect("html-page-context", _fix_page, priority=900)
     # Last of the doctree-read handlers, just before Sphinx pickles the doctree.
     app.connect("doctree-read", _adopt_stray_nodes, priority=900)
-    return parallel_safe()
+    return PARALLEL_SAFE

@@ -1,12 +1,7 @@
-"""What each chapter's results depend on: the modules of ``thandle`` it imported when it ran.
-
-jupyter-cache keys a run by the notebook's code alone. After a chapter's last cell the fill
-runs :data:`PROBE`, the ``thandle`` modules the kernel imported; the chapter depends on their
-sources, on their packages' data files (:func:`package_data`, e.g. ``thandle/errata/slips.toml``)
-and on the environment files, and is stale when their hash (:func:`dependency_hash`) differs
-from the one recorded in ``_build/.chapter-deps.json``. A new import is a change of the chapter
-or of a module it imported, so it is seen. ``.venv/bin/python tools/chapter_deps.py`` prints
-each chapter's recorded dependencies.
+"""What each chapter's results depend on: the ``thandle`` modules it imported when it ran,
+with their packages' data files and the environment files (docs/architecture.md, "How a
+chapter becomes a page"). ``.venv/bin/python tools/chapter_deps.py`` prints each chapter's
+recorded dependencies.
 """
 
 from __future__ import annotations
@@ -14,7 +9,6 @@ from __future__ import annotations
 import hashlib
 import json
 import os
-import sys
 from collections.abc import Iterable
 from pathlib import Path
 
@@ -78,7 +72,7 @@ def record(modules: Iterable[str], root: Path = ROOT) -> dict:
 
 def is_current(recorded: dict | None, root: Path = ROOT) -> bool:
     """True when the recorded dependencies of a chapter hash as they did when it ran; never
-    for a record without a hash (a module came from elsewhere: nothing can tell a change)."""
+    for a record without a hash (a module had no source here: nothing can tell a change)."""
     return (
         bool(recorded)
         and recorded["hash"] is not None
@@ -101,4 +95,3 @@ if __name__ == "__main__":
         state = "current" if is_current(info) else "stale"
         names = " ".join(m.removeprefix(PACKAGE + ".") for m in info["modules"] + info["data"])
         print(f"{chapter:45s} {state:8s} {names}")
-    sys.exit(0)

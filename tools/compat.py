@@ -1,39 +1,31 @@
 """Local Sphinx extension: every place where the build goes past a library's public API.
 
-Each entry is verified for exactly the version in :data:`VERIFIED`: :func:`check_versions`
-stops the build ("re-verify") when a guarded library is another version, and
-``tests/unit/test_compat.py`` fails then too. ``tests/book/test_parallel_build.py`` shows that
-entries 1 and 2 are needed (a small book fails without each) and enough.
+Each entry fixes a wrong result or spares a whole execution of the book, and is verified for
+exactly the version in :data:`VERIFIED`: :func:`check_versions` stops the build ("re-verify")
+when a guarded library is another version, and ``tests/unit/test_compat.py`` fails then too.
 
-1. ``sphinx-build -j`` reads in parallel only if every extension declares that it may; three
-   do not (Sphinx then warns, which fails the strict build). For the HTML builder each is
-   safe: sphinx-multitoc-numbering's numbering runs in the main process after the read
-   (executablebooks/sphinx-multitoc-numbering#27), sphinx-mathjax-offline copies MathJax when
-   the build ends, sphinx-jupyterbook-latex acts for LaTeX only. :func:`_declare_parallel_safe`
-   sets their ``parallel_read_safe`` and ``parallel_write_safe`` in ``app.extensions``.
-2. sphinx-proof's domain keeps no data of its own but does not implement
-   ``Domain.merge_domaindata``, whose default raises in a parallel read: it is registered
-   again (``add_domain(..., override=True)``) as a subclass that merges nothing.
-3. Objects the libraries document no interface for, each read behind a function here:
-   nbval's test items and kernel (:func:`is_nbval_cell` and the three after it,
-   :func:`run_in_nbval_kernel`), for ``tests/book/nbval_reuse.py``, which runs the harness's
-   probes in nbval's kernel (one execution of every chapter less per `make test`);
-   jupyter_client's ``LocalProvisioner``, whose ``launch_kernel`` the book's provisioner
-   extends and whose ``process``, ``pid``, ``pgid`` and ``cwd`` it sets for a forked kernel
-   (:func:`forked_kernel_provisioner`, the ``process`` a :class:`ForkedKernel`); the
-   ``filename``, ``priority`` and ``attributes`` of the script objects of Sphinx's page
-   context (:func:`script_identity`), so that ``tools/book_fixes.py`` can drop sphinx-thebe's
-   duplicate inline script.
+1. Three extensions do not declare themselves safe for ``sphinx-build -j``, which then warns
+   (the strict build fails). For HTML each is: sphinx-multitoc-numbering numbers in the main
+   process after the read (executablebooks/sphinx-multitoc-numbering#27),
+   sphinx-mathjax-offline copies MathJax when the build ends, sphinx-jupyterbook-latex acts for
+   LaTeX only. :func:`_declare_parallel_safe` sets their flags in ``app.extensions``.
+2. sphinx-proof's domain keeps no data but lacks ``merge_domaindata``, whose default raises in
+   a parallel read: :func:`mergeable_proof_domain` is registered over it.
+3. Objects with no documented interface, each read behind a function here: nbval's test
+   items and kernel (for ``tests/book/nbval_reuse.py``); jupyter_client's ``LocalProvisioner``
+   (:class:`ForkedKernelProvisioner`); the script objects of Sphinx's page context
+   (:func:`script_identity`, for ``tools/book_fixes.py``).
 
-The other tools use Sphinx's, docutils' and jupyter-cache's public APIs only.
+``tests/book/test_parallel_build.py`` shows that entries 1 and 2 are needed and enough.
 """
 
 from __future__ import annotations
 
-import functools
 from importlib.metadata import version
 
+import nbformat
 import psutil
+from jupyter_client.provisioning import LocalProvisioner
 
 #: The versions each entry was verified on (requirements.lock pins them).
 VERIFIED = {
@@ -48,21 +40,9 @@ VERIFIED = {
 
 UNDECLARED_PARALLEL_SAFE = ("sphinx_multitoc_numbering", "sphinx-mathjax-offline", "sphinx_jupyterbook_latex")
 
-#: What a parallel build says of each extension that entries 1 and 2 mend, without them:
-#: ``tests/book/test_parallel_build.py`` builds a small book with each, to see that the
-#: entry is still needed and that it is enough.
-WITHOUT_ENTRY = {
-    "sphinx_proof": "merge_domaindata must be implemented",
-    **{name: "does not declare if it is safe for parallel reading" for name in UNDECLARED_PARALLEL_SAFE},
-}
-
-
-def parallel_safe() -> dict:
-    """The metadata every local extension of the book returns from its ``setup``: safe for
-    Sphinx's parallel read and write (each keeps no state across documents that a worker
-    would lose). Declared here, beside the declarations this module makes for the three
-    extensions that do not make their own."""
-    return {"parallel_read_safe": True, "parallel_write_safe": True}
+#: What every local extension of the book returns from its ``setup``: none keeps state
+#: across documents that a worker of a parallel build would lose.
+PARALLEL_SAFE = {"parallel_read_safe": True, "parallel_write_safe": True}
 
 
 def check_versions(names=tuple(VERIFIED)) -> None:
@@ -95,14 +75,10 @@ def mergeable_proof_domain():
     return MergeableProofDomain
 
 
-def is_nbval_cell(item) -> bool:
-    """True for a test item nbval made of a notebook's code cell (its parent holds the kernel)."""
-    return type(item).__name__ == "IPyNbCell" and hasattr(item.parent, "kernel")
-
-
-def nbval_cell(item):
-    """The notebook cell (a dict) of an nbval cell item."""
-    return item.cell
+def nbval_cell(item) -> dict | None:
+    """The notebook cell of a test item nbval made of a code cell; None for any other item."""
+    is_cell = type(item).__name__ == "IPyNbCell" and hasattr(item.parent, "kernel")
+    return item.cell if is_cell else None
 
 
 def nbval_outputs(item) -> list:
@@ -116,32 +92,24 @@ def nbval_notebook(collector):
 
 
 def run_in_nbval_kernel(collector, code: str, timeout: float) -> tuple[list[dict], str | None]:
-    """Run ``code`` in the still-running kernel of nbval's notebook ``collector``, through
-    jupyter_client's ``execute_interactive``.
-
-    Returns the outputs (stream, results, an error as ``ename``/``evalue``) and the traceback
-    of an error (None without one), once the kernel is idle and its messages are all read.
-    Raises RuntimeError if the kernel is not running (also for empty ``code``).
-    """
+    """Run ``code`` in the running kernel of nbval's notebook ``collector`` (jupyter_client's
+    ``execute_interactive``): its outputs (streams, results, an error's ``ename``/``evalue``)
+    and an error's traceback (else None), once the kernel is idle and all its messages are read.
+    RuntimeError if the kernel is not running (also for empty ``code``)."""
     kernel = collector.kernel
     if kernel is None or not kernel.is_alive():
         raise RuntimeError("the notebook's nbval kernel is not running")
-    outputs, tracebacks = [], []
+    outputs = []
 
     def keep(message: dict) -> None:
-        kind, content = message["msg_type"], message["content"]
-        if kind == "stream":
-            outputs.append({"output_type": "stream", "text": content["text"]})
-        elif kind in ("execute_result", "display_data"):
-            outputs.append({"output_type": kind, "data": content.get("data", {})})
-        elif kind == "error":
-            outputs.append({"output_type": "error", "ename": content["ename"], "evalue": content["evalue"]})
-            tracebacks.append("\n".join(content.get("traceback", [])))
+        if message["msg_type"] in ("stream", "execute_result", "display_data", "error"):
+            outputs.append(nbformat.v4.output_from_msg(message))
 
     if code.strip():
         options = {"store_history": False, "allow_stdin": False, "stop_on_error": False}
         kernel.kc.execute_interactive(code, timeout=timeout, output_hook=keep, **options)
-    return outputs, (tracebacks or [None])[0]
+    errors = ["\n".join(out["traceback"]) for out in outputs if out["output_type"] == "error"]
+    return outputs, (errors or [None])[0]
 
 
 class ForkedKernel(psutil.Process):
@@ -159,38 +127,22 @@ class ForkedKernel(psutil.Process):
         return None if self.is_running() else 0
 
 
-@functools.cache
-def forked_kernel_provisioner():
+class ForkedKernelProvisioner(LocalProvisioner):
     """jupyter_client's ``LocalProvisioner``, launching through the book's fork server when one
-    runs (``kernel_forkserver.forked_kernel``): the forked kernel becomes its ``process``, with
-    ``pid``, ``pgid`` and ``cwd``, as the provisioner's own launch would set them.
+    runs (``kernel_forkserver.forked_kernel``) and setting what its own launch would set. It is
+    the ``thandle-forked`` provisioner (``pyproject.toml``) of the book's kernel spec."""
 
-    The class is the ``thandle-forked`` entry point (``compat:ForkedKernelProvisioner`` in
-    ``pyproject.toml``, reached through this module's ``__getattr__``), made when a kernel
-    manager first asks for it, so that Sphinx, which loads this module, does not import
-    jupyter_client.
-    """
-    import kernel_forkserver
-    from jupyter_client.provisioning import LocalProvisioner
+    async def launch_kernel(self, cmd: list[str], **kwargs):
+        import kernel_forkserver  # which imports this module
 
-    class ForkedKernelProvisioner(LocalProvisioner):
-        async def launch_kernel(self, cmd: list[str], **kwargs):
-            process = kernel_forkserver.forked_kernel(cmd, kwargs)
-            if process is None:
-                return await super().launch_kernel(cmd, **kwargs)
-            check_versions(("jupyter_client",))
-            self.process = process
-            self.pid = self.pgid = process.pid
-            self.cwd = process.cwd
-            return self.connection_info
-
-    return ForkedKernelProvisioner
-
-
-def __getattr__(name: str):
-    if name == "ForkedKernelProvisioner":
-        return forked_kernel_provisioner()
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+        process = kernel_forkserver.forked_kernel(cmd, kwargs)
+        if process is None:
+            return await super().launch_kernel(cmd, **kwargs)
+        check_versions(("jupyter_client",))
+        self.process = process
+        self.pid = self.pgid = process.pid
+        self.cwd = process.cwd
+        return self.connection_info
 
 
 def script_identity(script) -> tuple[str, int, tuple]:
@@ -208,4 +160,4 @@ def setup(app):
         app.setup_extension("sphinx_proof")
         app.add_domain(mergeable_proof_domain(), override=True)
     app.connect("builder-inited", _declare_parallel_safe)
-    return parallel_safe()
+    return PARALLEL_SAFE

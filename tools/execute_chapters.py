@@ -1,13 +1,10 @@
 """Fill the book's execution cache with every stale chapter, several at a time.
 
-`make book` runs this before Sphinx, which then executes no chapter. docs/architecture.md,
-"How a chapter becomes a page", tells how a chapter is run (as myst-nb's cache mode would run
-it, in kernels forked by tools/kernel_forkserver.py; ``--no-fork``: started from nothing),
-stored (its printed text joined by :func:`merge_stream_chunks`) and found stale
-(tools/chapter_deps.py). Written under ``_build``: the dependency records, a stamp per executed
-chapter (tools/page_files.py), a line per execution in ``executions.log`` (``make test`` counts
-them) and per-cell times in ``execution-times.json`` (``make bench``). A failing cell prints
-its traceback and makes the command exit 1; the other chapters run.
+`make book` runs this before Sphinx, which then executes no chapter (docs/architecture.md,
+"How a chapter becomes a page"). Under ``_build`` it writes the dependency records, a stamp per
+executed chapter (tools/page_files.py), a line per execution in ``executions.log`` (``make
+test`` counts them) and per-cell times in ``execution-times.json`` (``make bench``). A failing
+cell prints its traceback and makes the command exit 1; the other chapters run.
 """
 
 from __future__ import annotations
@@ -22,10 +19,16 @@ import time
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from pathlib import Path
 
+import nbformat
+from jupyter_cache import get_cache
+from jupyter_cache.base import CacheBundleIn
+from nbclient import NotebookClient
+
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 
 from chapter_deps import PROBE, ROOT, is_current, record, toc_notebooks  # noqa: E402
+from kernel_forkserver import ForkServer, use_forked_kernels  # noqa: E402
 
 #: THANDLE_BUILD_DIR moves the logs elsewhere (tests use a temporary one).
 BUILD = Path(os.environ.get("THANDLE_BUILD_DIR", ROOT / "_build"))
@@ -59,29 +62,28 @@ def book_config(root: Path = ROOT) -> dict:
     return {**settings, "cache": root / conf["nb_execution_cache_path"]}
 
 
+#: nbclient's timestamps (``record_timing``) from which a cell's time is measured.
+TIMED_SPAN = ("iopub.execute_input", "shell.execute_reply")
+
+
 def cell_times(notebook) -> list[dict]:
     """Per code cell: index, first line and seconds from execute_input to the reply; the
     timing is taken out of the cells' metadata (myst-nb stores none)."""
     rows = []
     for index, cell in enumerate(notebook.cells):
         timing = cell.get("metadata", {}).pop("execution", {})
-        if cell.cell_type == "code" and {"iopub.execute_input", "shell.execute_reply"} <= timing.keys():
-            start, end = (
-                dt.datetime.fromisoformat(timing[k]) for k in ("iopub.execute_input", "shell.execute_reply")
-            )
+        if cell.cell_type == "code" and set(TIMED_SPAN) <= timing.keys():
+            start, end = (dt.datetime.fromisoformat(timing[k]) for k in TIMED_SPAN)
             first = next((line for line in cell.source.splitlines() if line.strip()), "")
             rows.append({"cell": index, "first_line": first[:60], "seconds": (end - start).total_seconds()})
     return rows
 
 
 def merge_stream_chunks(notebook) -> None:
-    """Join each run of stream outputs into one output per stream, its text as sent.
-
-    A kernel sends printed text in chunks whose boundaries depend on timing, and myst-nb's
-    ``nb_merge_streams`` ends every chunk with a newline (executablebooks/MyST-NB#690): a
-    boundary inside a line became a line break on the page in one build and not the next.
-    Outputs between the runs keep their place.
-    """
+    """Join each run of stream outputs into one output per stream, its text as sent; outputs
+    between the runs keep their place. A kernel sends printed text in chunks whose boundaries
+    depend on timing, and myst-nb's ``nb_merge_streams`` ends every chunk with a newline
+    (executablebooks/MyST-NB#690): a boundary inside a line became a line break on the page."""
     for cell in notebook.cells:
         if "outputs" not in cell:
             continue
@@ -101,9 +103,6 @@ def merge_stream_chunks(notebook) -> None:
 def execute_one(path: str, cwd: str, timeout, allow_errors: bool) -> dict:
     """Worker: execute one notebook with nbclient, then :data:`~chapter_deps.PROBE` for the
     modules it imported; the notebook is None when a cell failed (``error`` says why)."""
-    import nbformat
-    from nbclient import NotebookClient
-
     for _attempt in range(KERNEL_START_ATTEMPTS):
         notebook = nbformat.read(path, as_version=4)
         notebook.cells.append(nbformat.v4.new_code_cell(PROBE))
@@ -160,8 +159,6 @@ def main(argv: list[str] | None = None) -> int:
         print("execute_chapters: needs execute_notebooks: cache without run_in_temp", file=sys.stderr)
         return 2
     os.environ.setdefault("SYMPY_CACHE_SIZE", str(SYMPY_CACHE_SIZE))
-    from kernel_forkserver import ForkServer, use_forked_kernels
-
     use_forked_kernels()
     server = ForkServer() if args.fork else None  # it imports the libraries meanwhile
     try:
@@ -173,8 +170,6 @@ def main(argv: list[str] | None = None) -> int:
 
 def _stale(chapters, records, cache, force) -> list[Path]:
     """The chapters without a current cached run; a run that is no longer current is dropped."""
-    import nbformat
-
     stale = []
     for path in chapters:
         chapter = str(path.relative_to(ROOT))
@@ -195,15 +190,10 @@ def _stale(chapters, records, cache, force) -> list[Path]:
 
 def _fill(args, config: dict) -> int:
     """Execute and cache the stale chapters of ``args``."""
-    from jupyter_cache import get_cache
-    from jupyter_cache.base import CacheBundleIn
-
     chapters = [Path(c).resolve() for c in args.chapters] or toc_notebooks()
     records = json.loads(DEPS_FILE.read_text()) if DEPS_FILE.is_file() else {}
     # records of chapters that are gone, or of an older format, are dropped
-    records = {
-        c: r for c, r in records.items() if isinstance(r, dict) and "data" in r and (ROOT / c).is_file()
-    }
+    records = {c: r for c, r in records.items() if "data" in r and (ROOT / c).is_file()}
     cache = get_cache(str(config["cache"]))
     stale = _stale(chapters, records, cache, args.force)
     print(

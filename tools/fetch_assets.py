@@ -39,14 +39,10 @@ def keep(member: str) -> str | None:
     """Where a tarball member goes in vendor/, or None to skip it."""
     name = member.removeprefix("package/")
     if name == "require.js":
-        return "require.js"
-    if (
-        name.startswith("dist/")
-        and not name.endswith((".map", ".LICENSE.txt"))
-        and not name.startswith("dist/embed.js")
-    ):
-        return name.removeprefix("dist/")
-    return None
+        return name
+    # the dist bundles (the book loads embed-amd.js, not embed.js) without source maps
+    bundle = name.startswith("dist/") and not name.startswith("dist/embed.js")
+    return name.removeprefix("dist/") if bundle and not name.endswith((".map", ".LICENSE.txt")) else None
 
 
 #: The 3D view's renderer and the bundler that cuts it down, pinned.
@@ -72,15 +68,8 @@ def bundle_three(target: Path) -> None:
         if code != 0:
             raise SystemExit(f"npm install of {THREE_PACKAGES} failed with exit code {code}")
         (folder / "entry.mjs").write_text(f'export {{ {", ".join(THREE_NAMES)} }} from "three";\n')
-        build = {
-            "entryPoints": ["entry.mjs"],
-            "bundle": True,
-            "minify": True,
-            "format": "iife",
-            "globalName": "thandleThree",
-            "legalComments": "eof",
-            "outfile": str(target.resolve() / THREE_BUNDLE),
-        }
+        build = dict(entryPoints=["entry.mjs"], bundle=True, minify=True, format="iife", legalComments="eof")
+        build.update(globalName="thandleThree", outfile=str(target.resolve() / THREE_BUNDLE))
         # esbuild's documented JavaScript API (its bin/ may be the native binary or a shim)
         code = node(["-e", f"require('esbuild').buildSync({json.dumps(build)})"], cwd=tmp)
         if code != 0:

@@ -1,75 +1,53 @@
 """Kernels forked from a process that has already imported the libraries every chapter uses.
 
-A fresh kernel spends 2-3 s of a core on imports (NumPy, SciPy, SymPy, Matplotlib, ipykernel)
-before a chapter's first cell runs. The server pays that once: it imports :data:`PRELOAD`,
-computes :data:`SHARED_RESULTS`, then forks one child per kernel, which runs
-``ipykernel_launcher`` with the argument list, environment and folder the kernel manager
-asked for, in its own session. It never imports ``thandle.plotting`` or
-``matplotlib.pyplot``, which hook into the running IPython shell.
+A fresh kernel spends 2-3 s of a core on imports before a chapter's first cell runs. The
+server pays that once: it imports :data:`PRELOAD`, computes :data:`SHARED_RESULTS`, then forks
+one child per kernel, which runs ``ipykernel_launcher`` with the arguments, environment and
+folder the kernel manager asked for, in its own session. docs/architecture.md, "How a chapter
+becomes a page", tells how kernels reach it (the ``thandle-forked`` provisioner of
+tools/compat.py). Without a server (``THANDLE_KERNEL_SERVER`` unset) kernels start the
+ordinary way; with ``THANDLE_REFUSE_KERNELS=1`` (Sphinx in `make book`) none starts.
 
-Kernels reach it through jupyter_client's kernel provisioner extension point: the ``python3``
-kernel spec that :func:`use_forked_kernels` puts first names the ``thandle-forked`` provisioner
-(``compat.ForkedKernelProvisioner``, ``pyproject.toml``), which asks :func:`forked_kernel`.
-Without a server (``THANDLE_KERNEL_SERVER`` unset) kernels start the ordinary way; with
-``THANDLE_REFUSE_KERNELS=1`` (Sphinx in `make book`) none starts.
-
-Why not :mod:`multiprocessing`'s forkserver: in Python 3.11 the fill's workers, forked from
-the process that started it, cannot use it (python/cpython#86354), so each would start and
-preload its own, and it does not find a preload module on the caller's path
-(python/cpython#117378).
+Not :mod:`multiprocessing`'s forkserver: in Python 3.11 the fill's workers, themselves forked,
+cannot use it (python/cpython#86354), and it does not find a preload module on the caller's
+path (python/cpython#117378).
 """
 
 from __future__ import annotations
 
 import gc
+import importlib
 import json
 import os
+import runpy
+import selectors
 import signal
 import socket
 import subprocess
 import sys
 import tempfile
+import traceback
 from pathlib import Path
 
 from compat import ForkedKernel
 
-#: Imported by the server before it forks; each is imported by (nearly) every chapter.
+#: Imported by the server before it forks; each is imported by (nearly) every chapter
+#: (``sympy.physics.units`` by SymPy's ``simplify`` on its first call).
 PRELOAD = (
-    "numpy",
-    "scipy.integrate",
-    "scipy.optimize",
-    "scipy.spatial.transform",
-    "scipy.special",
-    "scipy.linalg",
-    "sympy",
-    "sympy.physics.units",  # imported by sympy's simplify on its first call
-    "mpmath",
-    "matplotlib",
-    "matplotlib.figure",
-    "matplotlib.backends.backend_agg",
-    "matplotlib.animation",
-    "IPython",
-    "IPython.display",
-    "ipykernel.kernelapp",
-    "ipykernel.ipkernel",
-    "ipykernel.debugger",
-    "myst_nb.ext.glue",
-)
+    "numpy scipy.integrate scipy.optimize scipy.spatial.transform scipy.special scipy.linalg "
+    "sympy sympy.physics.units mpmath matplotlib matplotlib.figure matplotlib.backends.backend_agg "
+    "matplotlib.animation IPython IPython.display ipykernel.kernelapp ipykernel.ipkernel "
+    "ipykernel.debugger myst_nb.ext.glue"
+).split()
 
 #: ``functools.cache``-d results of ``thandle`` that many chapters use (the T-handle's
 #: integrals, moments and region boundaries, about 1.2 s of SymPy): computed once in the
 #: server, inherited by every kernel. Pure SymPy: nothing that hooks into a shell.
-SHARED_RESULTS = (
-    "thandle.symbolic:integrand_table",
-    "thandle.symbolic:component_integrals",
-    "thandle.symbolic:volume",
-    "thandle.symbolic:center_of_mass",
-    "thandle.symbolic:ratio_moments",
-    "thandle.boundaries:equal_moment_conditions",
-    "thandle.boundaries:boundary_curves",
-    "thandle.boundaries:boundary_asymptote",
-)
-SHELL_HOOKED = ("thandle.plotting", "matplotlib.pyplot")
+SHARED_RESULTS = {
+    "thandle.symbolic": "integrand_table component_integrals volume center_of_mass ratio_moments".split(),
+    "thandle.boundaries": "equal_moment_conditions boundary_curves boundary_asymptote".split(),
+}
+SHELL_HOOKED = ("thandle.plotting", "matplotlib.pyplot")  # they hook into a kernel's IPython shell
 INLINE_BACKEND = "module://matplotlib_inline.backend_inline"
 
 SERVER = "THANDLE_KERNEL_SERVER"  # the server's socket
@@ -79,15 +57,13 @@ KERNEL_SPECS = Path(__file__).resolve().parent / "jupyter"
 
 
 def _serve(listening: int) -> None:
-    import importlib
-
     os.environ.setdefault("MPLBACKEND", INLINE_BACKEND)
     os.environ["PYDEVD_DISABLE_FILE_VALIDATION"] = "1"  # debugpy's warning on frozen modules
     for name in PRELOAD:
         importlib.import_module(name)
-    for name in SHARED_RESULTS:
-        module, function = name.split(":")
-        getattr(importlib.import_module(module), function)()
+    for module, functions in SHARED_RESULTS.items():
+        for function in functions:
+            getattr(importlib.import_module(module), function)()
     hooked = [name for name in SHELL_HOOKED if name in sys.modules]
     if hooked:
         raise RuntimeError(f"the fork server imported {hooked}, which must be imported inside a kernel")
@@ -97,8 +73,6 @@ def _serve(listening: int) -> None:
     signal.signal(signal.SIGCHLD, lambda *_: _reap())  # kernels' CPU time counts as ours
     listener = socket.socket(fileno=listening)
     # The caller holds our stdin: when it closes (or the caller dies), stop serving.
-    import selectors
-
     watch = selectors.DefaultSelector()
     watch.register(listener, selectors.EVENT_READ)
     watch.register(sys.stdin, selectors.EVENT_READ)
@@ -128,8 +102,6 @@ def _reap() -> None:
 
 def _become_kernel(request: dict, ready: int) -> None:
     """In the forked child: become ``python -m ipykernel_launcher <args>``; never returns."""
-    import runpy
-
     status = 1
     try:
         signal.signal(signal.SIGCHLD, signal.SIG_DFL)
@@ -155,8 +127,6 @@ def _become_kernel(request: dict, ready: int) -> None:
     except SystemExit as exit_:
         status = exit_.code if isinstance(exit_.code, int) else 0
     except BaseException:
-        import traceback
-
         traceback.print_exc()
     finally:
         sys.stdout.flush()
@@ -174,13 +144,10 @@ def forkable(argv: list[str]) -> bool:
 
 
 def forked_kernel(cmd: list[str], options: dict) -> ForkedKernel | None:
-    """A kernel for ``cmd``, forked by the running server; None where it must be launched
-    the ordinary way (no server, another command, or streams the caller wants to hold).
-
-    ``options`` are the keyword arguments jupyter_client's provisioner got for the launch
-    (``env``, ``cwd``, ``stdin``, ``stdout``, ``stderr``, ``independent``). Raises
-    RuntimeError under ``THANDLE_REFUSE_KERNELS=1``: the execution cache missed a notebook.
-    """
+    """A kernel for ``cmd`` and the provisioner's launch ``options`` (``env``, ``cwd``, the
+    streams, ``independent``), forked by the running server; None where it must be launched the
+    ordinary way (no server, another command, streams the caller holds). RuntimeError under
+    ``THANDLE_REFUSE_KERNELS=1``: the execution cache missed a notebook."""
     if os.environ.get(REFUSE) == "1":
         raise RuntimeError(
             f"a kernel was asked for with {REFUSE}=1: the execution cache missed a notebook "
@@ -198,10 +165,8 @@ def forked_kernel(cmd: list[str], options: dict) -> ForkedKernel | None:
     try:
         with socket.socket(socket.AF_UNIX, socket.SOCK_STREAM) as connection:
             connection.connect(address)  # waits in the queue while the server imports
-            stream = connection.makefile("rwb")
-            stream.write(json.dumps(request).encode() + b"\n")
-            stream.flush()
-            answer = stream.readline()
+            connection.sendall(json.dumps(request).encode() + b"\n")
+            answer = connection.makefile("rb").readline()
     except OSError as error:
         answer = str(error).encode()
     if not answer.strip().isdigit():
@@ -242,15 +207,6 @@ def use_forked_kernels() -> None:
     ``python`` as the Python that starts the kernel)."""
     paths = [str(KERNEL_SPECS), *filter(None, os.environ.get("JUPYTER_PATH", "").split(os.pathsep))]
     os.environ["JUPYTER_PATH"] = os.pathsep.join(dict.fromkeys(paths))
-
-
-def reader_environment() -> dict[str, str]:
-    """This process's environment without the forked-kernel settings, as a reader's Jupyter
-    sees it: for the processes that must start kernels the ordinary way (Voila, a fresh
-    Binder venv, which cannot import this module)."""
-    env = {key: value for key, value in os.environ.items() if key not in (SERVER, REFUSE)}
-    env.pop("JUPYTER_PATH", None)
-    return env
 
 
 if __name__ == "__main__" and sys.argv[1:2] == ["--serve"]:

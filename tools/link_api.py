@@ -1,12 +1,8 @@
-"""Link each chapter to the API reference pages of the thandle functions it uses.
+"""Link each chapter to the API reference entries of the thandle names it imports.
 
-For every chapter given (default: all of chapters/*.ipynb), reads the chapter's code
-cells for ``from thandle... import ...`` and ``import thandle...`` lines, and writes one
-markdown cell, tagged ``api-links``, right after the first code cell that imports from
-thandle: "Functions used in this chapter" with a ``{py:func}`` (``{py:class}``,
-``{py:data}``) role for each public name, which the book renders as a link to its entry
-in the API reference. Run again after a chapter's imports change: the tagged cell is
-rewritten in place (same id), and no other cell is touched.
+Right after a chapter's first code cell that imports from thandle goes one markdown cell,
+tagged ``api-links``: "Functions used in this chapter", a ``{py:func}`` (``{py:class}``,
+``{py:data}``) role per name. Run again after the imports change, it rewrites that cell only.
 
     .venv/bin/python tools/link_api.py [chapters/NN-name.ipynb ...]
 """

@@ -1,23 +1,19 @@
 """Local Sphinx extension: the files a page needs besides its source.
 
-- The chapter's execution stamp, ``_build/.chapter-stamps/<chapter>.stamp``, noted as a
-  dependency of its page (``env.note_dependency``): Sphinx reads exactly the pages that
-  tools/execute_chapters.py executed again, from the cache.
+- A chapter's execution stamp (``_build/.chapter-stamps/``) is a dependency of its page, so
+  Sphinx reads exactly the pages that tools/execute_chapters.py executed again.
 - The scripts and styles of the elements a page holds (:data:`ELEMENTS`, found by a marker in
-  its HTML), from the book's ``_static/``; a page whose source holds one depends on its files.
-  The static explorer (``<div class="thandle-static-explorer">``) is an ES module with its
-  data; browsers refuse ES modules on a page opened from disk, where its fallback script then
-  loads the same code as a classic script (tools/write_explorer_data.py). The 3D view
-  (``<div class="thandle-flip3d">``, and in every explorer) loads three.js when it comes near
-  the screen. An answer box goes where an exercise's page spec is (thandle/_page_checks.py):
-  last in its cell's output in the HTML (:func:`_place_specs`); other builders drop the spec.
+  its HTML); a page whose source holds one depends on its files. The static explorer's ES
+  module has a classic-script fallback for pages opened from disk (tools/write_explorer_data.py).
+- An exercise's page spec (thandle/_page_checks.py), where its answer box goes, goes last in its
+  cell's output in the HTML (:func:`_place_specs`); other builders drop it.
 """
 
 from __future__ import annotations
 
 from pathlib import Path
 
-from compat import parallel_safe
+from compat import PARALLEL_SAFE
 from docutils import nodes
 
 SPEC_CLASS = "thandle-exercise-spec"  # thandle._page_checks.SPEC_CLASS
@@ -67,26 +63,30 @@ def _note_files(app, docname: str, source: list[str]) -> None:
             app.env.note_dependency(str(path.resolve()))
 
 
+def ancestors(node):
+    """The node, its parent, and so on up to the document."""
+    while node is not None:
+        yield node
+        node = node.parent
+
+
 def _place_specs(app, doctree, docname) -> None:
     """HTML: each page spec goes last in its cell's output (after the checker's message).
     Any other builder: the spec goes, and the output block that held only it."""
+    html = app.builder.format == "html"
     for raw in list(doctree.findall(nodes.raw)):
         if "html" not in raw.get("format", "").split() or SPEC_CLASS not in raw.astext():
             continue
-        holder = raw.parent
-        while holder is not None and not (
-            isinstance(holder, nodes.container) and "cell_output" in holder.get("classes", [])
-        ):
-            holder = holder.parent
-        html = app.builder.format == "html"
-        if html and holder is None:
+        chain = list(ancestors(raw))
+        held = [
+            i for i, n in enumerate(chain) if isinstance(n, nodes.container) and "cell_output" in n["classes"]
+        ]
+        if html and not held:
             continue
-        block = raw
-        while holder is not None and block.parent is not holder:
-            block = block.parent
+        block = chain[held[0] - 1] if held else raw  # the output block that holds the spec
         block.parent.remove(block)
         if html:
-            holder.append(block)
+            chain[held[0]].append(block)
 
 
 def setup(app):
@@ -94,4 +94,4 @@ def setup(app):
     # Before print_fixes' handler (priority 500), which notes every other HTML output.
     app.connect("doctree-resolved", _place_specs, priority=400)
     app.connect("html-page-context", _add_files)
-    return parallel_safe()
+    return PARALLEL_SAFE

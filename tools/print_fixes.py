@@ -1,16 +1,13 @@
 """Local Sphinx extension: the printed book (``make pdf``) and the link to it.
 
-- Animations: for the LaTeX builder myst-nb picks a cell's ``text/html`` output
-  (``nb_mime_priority_overrides`` in ``_config.yml``); an animation (matplotlib's jshtml) is
-  printed as its first frame with its alt text and a note that it plays in the HTML book, any
-  other HTML output of a cell as a note that it runs in the HTML pages and the live notebook.
-- The 3D view of the tumbling handle (``<div class="thandle-flip3d">`` in the prose) is
-  printed as ``thandle-flip3d-still.png`` (tools/write_explorer_data.py) with a description.
-- Classic math fonts (:func:`_classic_math`), and ``tools/latex/bbm.sty``, a stand-in for the
-  ``bbm`` package that Debian ships only in texlive-fonts-extra.
-- The download button: every HTML page's download menu links ``thandle-book.pdf`` at the top
-  of the site once ``make pdf`` has built it, or while ``make test`` builds it beside the
-  tests (``THANDLE_PDF_COMING=1``).
+- For LaTeX myst-nb picks a cell's ``text/html`` output (``nb_mime_priority_overrides``): an
+  animation (matplotlib's jshtml) is printed as its first frame with its alt text, any other
+  HTML output as a note that it runs in the HTML pages; the 3D view of the prose
+  (``<div class="thandle-flip3d">``) as ``thandle-flip3d-still.png`` with a description.
+- Classic math fonts (:func:`_classic_math`); ``tools/latex/bbm.sty`` stands in for ``bbm``,
+  which Debian ships only in texlive-fonts-extra.
+- Every HTML page's download menu links ``thandle-book.pdf`` once ``make pdf`` has built it, or
+  while ``make test`` builds it beside the tests (``THANDLE_PDF_COMING=1``).
 """
 
 from __future__ import annotations
@@ -22,8 +19,9 @@ import os
 import re
 from pathlib import Path
 
-from compat import parallel_safe
+from compat import PARALLEL_SAFE
 from docutils import nodes
+from page_files import FLIP3D, ancestors
 from sphinx.util import logging
 
 from thandle.explorer_model import SLIDERS
@@ -53,13 +51,8 @@ def still_frame(raw_html: str) -> tuple[str, bytes, str] | None:
 
 
 def _in_cell_output(node) -> bool:
-    while node is not None:
-        if isinstance(node, nodes.Element) and any(
-            "cell_output" in c or c == "output" for c in node.get("classes", [])
-        ):
-            return True
-        node = node.parent
-    return False
+    classes = (c for n in ancestors(node) if isinstance(n, nodes.Element) for c in n.get("classes", []))
+    return any("cell_output" in c or c == "output" for c in classes)
 
 
 def _print_animations(app, doctree, docname) -> None:
@@ -70,7 +63,7 @@ def _print_animations(app, doctree, docname) -> None:
         if "html" not in raw.get("format", "").split():
             continue
         if not _in_cell_output(raw):
-            if FLIP3D_MARKER in raw.astext():
+            if FLIP3D in raw.astext():
                 _print_flip3d(app, raw)
             continue  # other HTML written in the prose: the LaTeX writer skips it, as always
         found = still_frame(raw.astext())
@@ -97,7 +90,6 @@ def _note(emphasized: str, text: str = "") -> nodes.paragraph:
     return nodes.paragraph("", "", nodes.emphasis(text=emphasized), *([nodes.Text(text)] if text else []))
 
 
-FLIP3D_MARKER = 'class="thandle-flip3d"'
 FLIP3D_STILL = Path("_build") / "explorer-data" / "thandle-flip3d-still.png"
 FLIP3D_TEXT = (
     f"The book's T-handle (a = {SLIDERS['a'][3]:g}, b = {SLIDERS['b'][3]:g}) at t = 0, spun about its "
@@ -114,13 +106,9 @@ def _print_flip3d(app, raw) -> None:
 
 
 def _classic_math(app, config) -> None:
-    """Typeset math with LaTeX's classic fonts, not unicode-math.
-
-    sphinx-jupyterbook-latex loads unicode-math, under which ``\\mathcal`` (and the
-    other alphabets) must take braces: ``_\\mathcal S``, valid TeX that MathJax and
-    classic LaTeX accept, stops the build. The book's math is written in ASCII TeX, so it
-    needs nothing from unicode-math; the text stays in XeLaTeX's Unicode fonts.
-    """
+    """Typeset math with LaTeX's classic fonts, not unicode-math, under which ``\\mathcal``
+    must take braces (``_\\mathcal S``, valid TeX, stops the build). The book's math is ASCII
+    TeX; the text stays in XeLaTeX's Unicode fonts."""
     elements = dict(config.latex_elements)
     elements["preamble"] = elements.get("preamble", "").replace("\\usepackage{unicode-math}", "")
     config.latex_elements = elements
@@ -133,23 +121,16 @@ def _note_pdf(app, config) -> None:
     config.html_context = {**config.html_context, "thandle_book_pdf": built or coming}
 
 
+PDF_BUTTON = dict(type="link", text="Book (.pdf)", icon="fas fa-file-pdf", label="download-book-pdf-button")
+
+
 def _download_button(app, pagename, templatename, context, doctree) -> None:
     buttons = context.get("header_buttons")
-    if not buttons or not app.config.html_context.get("thandle_book_pdf"):
-        return
-    for group in buttons:
-        if group.get("label") == "download-buttons":
-            group["buttons"].append(
-                {
-                    "type": "link",
-                    "url": context["pathto"](PDF_NAME, 1),
-                    "text": "Book (.pdf)",
-                    "tooltip": "Download the whole book as a PDF",
-                    "icon": "fas fa-file-pdf",
-                    "label": "download-book-pdf-button",
-                }
-            )
-            return
+    if buttons and app.config.html_context.get("thandle_book_pdf"):
+        url, tooltip = context["pathto"](PDF_NAME, 1), "Download the whole book as a PDF"
+        for group in buttons:
+            if group.get("label") == "download-buttons":
+                group["buttons"].append({**PDF_BUTTON, "url": url, "tooltip": tooltip})
 
 
 def setup(app):
@@ -160,4 +141,4 @@ def setup(app):
     app.connect("doctree-resolved", _print_animations)
     # After sphinx-book-theme's own handler, which fills header_buttons.
     app.connect("html-page-context", _download_button, priority=950)
-    return parallel_safe()
+    return PARALLEL_SAFE

@@ -1,15 +1,10 @@
-"""Execute chapter notebooks and store only the outputs that nbval checks.
-
-Usage::
+"""Execute chapter notebooks and keep only the outputs that nbval checks.
 
     .venv/bin/python tools/store_outputs.py chapters/14-thandle-inertia.ipynb [...]
 
-A cell tagged ``nbval-check-output`` (nbval's cell tag, so the reader sees clean
-code) keeps its text output (what it printed), which ``pytest --nbval-lax`` then
-compares on every run.
-Every other output is dropped, so the committed notebooks hold no images and
-no numbers that nobody checks. A checked cell must print plain text; one that
-shows a figure or rich output is refused, since nbval would have to compare it.
+A cell tagged ``nbval-check-output`` keeps what it printed, which ``pytest --nbval-lax``
+compares on every run; every other output is dropped, so the committed notebooks hold no
+images and no numbers that nobody checks. A checked cell that shows more than text is refused.
 """
 
 from __future__ import annotations

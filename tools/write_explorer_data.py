@@ -1,19 +1,12 @@
-"""Write the static explorer's data, from thandle itself, for `make book`.
+"""Write the static explorer's data, computed by thandle, for `make book`.
 
-The no-kernel explorer (explorer/*.mjs) computes its views in the page from the formulas of
-thandle; what it must not type in by hand is written here by the package, into a folder that
-_config.yml's ``html_static_path`` serves from ``_static/``:
-
-- ``thandle-explorer-data.mjs``: :func:`thandle.explorer_model.model_constants`, the book's
-  axis colours, and where the region map's axes sit in its image;
-- ``thandle-explorer-map.png``: the (a, b) region map of
-  :func:`thandle.plotting.explorer.region_background` (the live explorer's own map);
-- ``thandle-explorer-classic.js`` and ``thandle-flip3d.js``: the explorer and the 3D view of
-  the tumbling handle, each joined with the model and the data into one classic script, which
-  runs in a book opened from disk too (browsers refuse ES modules on ``file://`` pages);
-- ``thandle-flip3d-still.png``: the book's handle at t = 0, the first frame of
-  :func:`thandle.plotting.animation.spin_funcanimation`, which the 3D view shows without WebGL
-  and the PDF prints in its place.
+Into a folder that ``html_static_path`` serves from ``_static/``: the model's constants, the
+book's axis colours and where the region map's axes sit in its image
+(``thandle-explorer-data.mjs``); the live explorer's region map (``thandle-explorer-map.png``);
+the explorer and the 3D view each as one classic script with the model and the data
+(``thandle-explorer-classic.js``, ``thandle-flip3d.js``: browsers refuse ES modules on pages
+opened from disk); the book's handle at t = 0, which the 3D view shows without WebGL and the
+PDF prints (``thandle-flip3d-still.png``).
 
 Usage: ``.venv/bin/python tools/write_explorer_data.py _build/explorer-data``
 """

@@ -18,6 +18,7 @@ few minutes; pip's cache makes a second run quicker.
 from __future__ import annotations
 
 import argparse
+import os
 import shutil
 import subprocess
 import sys
@@ -28,7 +29,14 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "tools"))
 
-from kernel_forkserver import reader_environment  # noqa: E402
+from kernel_forkserver import REFUSE, SERVER  # noqa: E402
+
+
+def reader_environment() -> dict[str, str]:
+    """This process's environment without the book build's forked-kernel settings, as a
+    reader's Jupyter sees it (Voila, a fresh Binder venv, which cannot import tools/)."""
+    return {key: value for key, value in os.environ.items() if key not in (SERVER, REFUSE, "JUPYTER_PATH")}
+
 
 BINDER = ROOT / "binder"
 IGNORED = (

@@ -50,13 +50,7 @@ ROOT = Path(__file__).resolve().parents[2]
 TOOLS = ROOT / "tools"
 sys.path.insert(0, str(TOOLS))
 
-from compat import (  # noqa: E402
-    is_nbval_cell,
-    nbval_cell,
-    nbval_notebook,
-    nbval_outputs,
-    run_in_nbval_kernel,
-)
+from compat import nbval_cell, nbval_notebook, nbval_outputs, run_in_nbval_kernel  # noqa: E402
 from execute_chapters import BUILD, log_execution  # noqa: E402
 
 OUTPUTS = BUILD / "nbval-outputs"
@@ -189,7 +183,7 @@ def pytest_collection_modifyitems(session, config, items) -> None:
     """Mark each notebook's last cell and put its probes after their cells."""
     by_file: dict = {}
     for item in items:
-        if is_nbval_cell(item):
+        if nbval_cell(item) is not None:
             by_file.setdefault(item.parent, []).append(item)
     after: dict = {}  # nbval cell item -> probe items to run right after it
     for parent, cells in by_file.items():
@@ -215,7 +209,7 @@ def pytest_collection_modifyitems(session, config, items) -> None:
 
 @pytest.hookimpl(hookwrapper=True)
 def pytest_runtest_call(item):
-    if not is_nbval_cell(item):
+    if nbval_cell(item) is None:
         yield
         return
     parent = item.parent

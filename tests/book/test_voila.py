@@ -21,12 +21,10 @@ import time
 from pathlib import Path
 
 import pytest
+from check_binder import reader_environment
 from common import REQUIRE_BROWSER, ROOT
 
 pytestmark = pytest.mark.browser
-
-sys.path.insert(0, str(ROOT / "tools"))
-from kernel_forkserver import reader_environment  # noqa: E402
 
 from thandle.explorer_model import explorer_views, summary_lines  # noqa: E402
 

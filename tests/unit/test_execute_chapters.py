@@ -14,7 +14,6 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "tools"))
 
 import execute_chapters  # noqa: E402
-import kernel_forkserver  # noqa: E402
 import pytest  # noqa: E402
 from chapter_deps import ROOT, toc_notebooks  # noqa: E402
 from execute_chapters import merge_stream_chunks  # noqa: E402
@@ -82,8 +81,8 @@ class _Server:
 def test_the_fork_server_is_closed_when_the_fill_returns(monkeypatch, fill):
     """Closed however the fill ends: no server outlives it."""
     server = _Server()
-    monkeypatch.setattr(kernel_forkserver, "ForkServer", lambda: server)
-    monkeypatch.setattr(kernel_forkserver, "use_forked_kernels", lambda: None)
+    monkeypatch.setattr(execute_chapters, "ForkServer", lambda: server)
+    monkeypatch.setattr(execute_chapters, "use_forked_kernels", lambda: None)
     monkeypatch.setattr(execute_chapters, "_fill", fill)
     try:
         assert execute_chapters.main(["--jobs", "1"]) == 0
