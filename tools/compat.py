@@ -1,8 +1,9 @@
 """Local Sphinx extension: every place where the build goes past a library's public API.
 
-Each entry fixes a wrong result or spares a whole execution of the book, and is verified for
-exactly the version in :data:`VERIFIED`: :func:`check_versions` stops the build ("re-verify")
-when a guarded library is another version, and ``tests/unit/test_compat.py`` fails then too.
+Each entry fixes a wrong result, or saves more than a tenth of a build or a test run where no
+public API does (3). Each is verified for exactly the version in :data:`VERIFIED`:
+:func:`check_versions` stops the build ("re-verify") when a guarded library is another
+version, and ``tests/unit/test_compat.py`` fails then too.
 
 1. Three extensions do not declare themselves safe for ``sphinx-build -j``, which then warns
    (the strict build fails). For HTML each is: sphinx-multitoc-numbering numbers in the main
@@ -11,10 +12,12 @@ when a guarded library is another version, and ``tests/unit/test_compat.py`` fai
    LaTeX only. :func:`_declare_parallel_safe` sets their flags in ``app.extensions``.
 2. sphinx-proof's domain keeps no data but lacks ``merge_domaindata``, whose default raises in
    a parallel read: :func:`mergeable_proof_domain` is registered over it.
-3. Objects with no documented interface, each read behind a function here: nbval's test
-   items and kernel (for ``tests/book/nbval_reuse.py``); jupyter_client's ``LocalProvisioner``
-   (:class:`ForkedKernelProvisioner`); the script objects of Sphinx's page context
-   (:func:`script_identity`, for ``tools/book_fixes.py``).
+3. Objects with no documented interface, each used behind a name here: nbval's test items
+   and kernel (``tests/book/nbval_reuse.py`` runs its probes there, one execution of every
+   chapter less per `make test`); jupyter_client's ``LocalProvisioner``, subclassed with its
+   ``process``, ``pid``, ``pgid`` and ``cwd`` set (:class:`ForkedKernelProvisioner`, about 40 %
+   of the fill's CPU); Sphinx's script objects (:func:`script_identity`: a duplicate script is
+   a console error).
 
 ``tests/book/test_parallel_build.py`` shows that entries 1 and 2 are needed and enough.
 """
@@ -76,7 +79,8 @@ def mergeable_proof_domain():
 
 
 def nbval_cell(item) -> dict | None:
-    """The notebook cell of a test item nbval made of a code cell; None for any other item."""
+    """The notebook cell of a test item nbval made of a code cell (its parent holds the
+    kernel); None for any other item."""
     is_cell = type(item).__name__ == "IPyNbCell" and hasattr(item.parent, "kernel")
     return item.cell if is_cell else None
 
@@ -93,8 +97,8 @@ def nbval_notebook(collector):
 
 def run_in_nbval_kernel(collector, code: str, timeout: float) -> tuple[list[dict], str | None]:
     """Run ``code`` in the running kernel of nbval's notebook ``collector`` (jupyter_client's
-    ``execute_interactive``): its outputs (streams, results, an error's ``ename``/``evalue``)
-    and an error's traceback (else None), once the kernel is idle and all its messages are read.
+    ``execute_interactive``): its outputs (nbformat's, with streams, results and errors) and
+    an error's traceback (else None), once the kernel is idle and all its messages are read.
     RuntimeError if the kernel is not running (also for empty ``code``)."""
     kernel = collector.kernel
     if kernel is None or not kernel.is_alive():
@@ -129,8 +133,8 @@ class ForkedKernel(psutil.Process):
 
 class ForkedKernelProvisioner(LocalProvisioner):
     """jupyter_client's ``LocalProvisioner``, launching through the book's fork server when one
-    runs (``kernel_forkserver.forked_kernel``) and setting what its own launch would set. It is
-    the ``thandle-forked`` provisioner (``pyproject.toml``) of the book's kernel spec."""
+    runs (``kernel_forkserver.forked_kernel``), with the ``process``, ``pid``, ``pgid`` and ``cwd``
+    its own launch would set: the ``thandle-forked`` provisioner (``pyproject.toml``)."""
 
     async def launch_kernel(self, cmd: list[str], **kwargs):
         import kernel_forkserver  # which imports this module

@@ -20,9 +20,6 @@ from concurrent.futures import ProcessPoolExecutor, as_completed
 from pathlib import Path
 
 import nbformat
-from jupyter_cache import get_cache
-from jupyter_cache.base import CacheBundleIn
-from nbclient import NotebookClient
 
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
@@ -103,6 +100,8 @@ def merge_stream_chunks(notebook) -> None:
 def execute_one(path: str, cwd: str, timeout, allow_errors: bool) -> dict:
     """Worker: execute one notebook with nbclient, then :data:`~chapter_deps.PROBE` for the
     modules it imported; the notebook is None when a cell failed (``error`` says why)."""
+    from nbclient import NotebookClient
+
     for _attempt in range(KERNEL_START_ATTEMPTS):
         notebook = nbformat.read(path, as_version=4)
         notebook.cells.append(nbformat.v4.new_code_cell(PROBE))
@@ -150,9 +149,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--jobs", "-j", type=int, default=int(os.environ.get("JOBS", os.cpu_count() or 1)))
     parser.add_argument("--force", action="store_true", help="execute every chapter, cached or not")
     parser.add_argument("--no-fork", dest="fork", action="store_false", help="start kernels from nothing")
-    parser.add_argument(
-        "chapters", nargs="*", help="chapters to consider (default: every notebook of _toc.yml)"
-    )
+    parser.add_argument("chapters", nargs="*", help="chapters to consider (default: all of _toc.yml)")
     args = parser.parse_args(argv)
     config = book_config()
     if config["mode"] != "cache" or config["in_temp"]:
@@ -190,10 +187,15 @@ def _stale(chapters, records, cache, force) -> list[Path]:
 
 def _fill(args, config: dict) -> int:
     """Execute and cache the stale chapters of ``args``."""
+    from jupyter_cache import get_cache  # imported here: the test harness loads this module
+    from jupyter_cache.base import CacheBundleIn
+
     chapters = [Path(c).resolve() for c in args.chapters] or toc_notebooks()
     records = json.loads(DEPS_FILE.read_text()) if DEPS_FILE.is_file() else {}
     # records of chapters that are gone, or of an older format, are dropped
-    records = {c: r for c, r in records.items() if "data" in r and (ROOT / c).is_file()}
+    records = {
+        c: r for c, r in records.items() if isinstance(r, dict) and "data" in r and (ROOT / c).is_file()
+    }
     cache = get_cache(str(config["cache"]))
     stale = _stale(chapters, records, cache, args.force)
     print(

@@ -40,7 +40,7 @@ def keep(member: str) -> str | None:
     name = member.removeprefix("package/")
     if name == "require.js":
         return name
-    # the dist bundles (the book loads embed-amd.js, not embed.js) without source maps
+    # the dist bundles (the book loads embed-amd.js, not embed.js), without maps and licence notes
     bundle = name.startswith("dist/") and not name.startswith("dist/embed.js")
     return name.removeprefix("dist/") if bundle and not name.endswith((".map", ".LICENSE.txt")) else None
 

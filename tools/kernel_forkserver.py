@@ -15,6 +15,7 @@ path (python/cpython#117378).
 
 from __future__ import annotations
 
+import contextlib
 import gc
 import importlib
 import json
@@ -93,11 +94,9 @@ def _serve(listening: int) -> None:
 
 
 def _reap() -> None:
-    try:
+    with contextlib.suppress(ChildProcessError):  # no child left
         while os.waitpid(-1, os.WNOHANG)[0]:
             pass
-    except ChildProcessError:
-        pass
 
 
 def _become_kernel(request: dict, ready: int) -> None:
@@ -136,11 +135,8 @@ def _become_kernel(request: dict, ready: int) -> None:
 
 def forkable(argv: list[str]) -> bool:
     """True for ``<this python> -m ipykernel_launcher ...``, the command the server can fork."""
-    return (
-        len(argv) >= 3
-        and os.path.realpath(argv[0]) == os.path.realpath(sys.executable)
-        and argv[1:3] == ["-m", "ipykernel_launcher"]
-    )
+    launcher = argv[1:3] == ["-m", "ipykernel_launcher"]
+    return launcher and os.path.realpath(argv[0]) == os.path.realpath(sys.executable)
 
 
 def forked_kernel(cmd: list[str], options: dict) -> ForkedKernel | None:

@@ -5,8 +5,9 @@
 - The scripts and styles of the elements a page holds (:data:`ELEMENTS`, found by a marker in
   its HTML); a page whose source holds one depends on its files. The static explorer's ES
   module has a classic-script fallback for pages opened from disk (tools/write_explorer_data.py).
-- An exercise's page spec (thandle/_page_checks.py), where its answer box goes, goes last in its
-  cell's output in the HTML (:func:`_place_specs`); other builders drop it.
+- The 3D view loads three.js when it comes near the screen. An answer box is drawn where an
+  exercise's page spec is (thandle/_page_checks.py): last in its cell's output in the HTML
+  (:func:`_place_specs`); other builders drop the spec.
 """
 
 from __future__ import annotations
@@ -77,16 +78,13 @@ def _place_specs(app, doctree, docname) -> None:
     for raw in list(doctree.findall(nodes.raw)):
         if "html" not in raw.get("format", "").split() or SPEC_CLASS not in raw.astext():
             continue
-        chain = list(ancestors(raw))
-        held = [
-            i for i, n in enumerate(chain) if isinstance(n, nodes.container) and "cell_output" in n["classes"]
-        ]
-        if html and not held:
+        holder = next((n for n in ancestors(raw) if "cell_output" in n["classes"]), None)
+        if html and holder is None:
             continue
-        block = chain[held[0] - 1] if held else raw  # the output block that holds the spec
+        block = raw if holder is None else next(n for n in ancestors(raw) if n.parent is holder)
         block.parent.remove(block)
         if html:
-            chain[held[0]].append(block)
+            holder.append(block)
 
 
 def setup(app):

@@ -51,7 +51,7 @@ def still_frame(raw_html: str) -> tuple[str, bytes, str] | None:
 
 
 def _in_cell_output(node) -> bool:
-    classes = (c for n in ancestors(node) if isinstance(n, nodes.Element) for c in n.get("classes", []))
+    classes = (c for n in ancestors(node) for c in n["classes"])
     return any("cell_output" in c or c == "output" for c in classes)
 
 
@@ -131,6 +131,7 @@ def _download_button(app, pagename, templatename, context, doctree) -> None:
         for group in buttons:
             if group.get("label") == "download-buttons":
                 group["buttons"].append({**PDF_BUTTON, "url": url, "tooltip": tooltip})
+                return
 
 
 def setup(app):
