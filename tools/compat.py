@@ -26,9 +26,7 @@ from __future__ import annotations
 
 from importlib.metadata import version
 
-import nbformat
 import psutil
-from jupyter_client.provisioning import LocalProvisioner
 
 #: The versions each entry was verified on (requirements.lock pins them).
 VERIFIED = {
@@ -100,6 +98,8 @@ def run_in_nbval_kernel(collector, code: str, timeout: float) -> tuple[list[dict
     ``execute_interactive``): its outputs (nbformat's, with streams, results and errors) and
     an error's traceback (else None), once the kernel is idle and all its messages are read.
     RuntimeError if the kernel is not running (also for empty ``code``)."""
+    import nbformat
+
     kernel = collector.kernel
     if kernel is None or not kernel.is_alive():
         raise RuntimeError("the notebook's nbval kernel is not running")
@@ -131,22 +131,32 @@ class ForkedKernel(psutil.Process):
         return None if self.is_running() else 0
 
 
-class ForkedKernelProvisioner(LocalProvisioner):
-    """jupyter_client's ``LocalProvisioner``, launching through the book's fork server when one
-    runs (``kernel_forkserver.forked_kernel``), with the ``process``, ``pid``, ``pgid`` and ``cwd``
-    its own launch would set: the ``thandle-forked`` provisioner (``pyproject.toml``)."""
+def __getattr__(name: str):
+    """``ForkedKernelProvisioner``, made when the entry point ``compat:ForkedKernelProvisioner``
+    is first loaded: ``make check``'s harness imports this module without jupyter_client."""
+    if name != "ForkedKernelProvisioner":
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    from jupyter_client.provisioning import LocalProvisioner
 
-    async def launch_kernel(self, cmd: list[str], **kwargs):
-        import kernel_forkserver  # which imports this module
+    class ForkedKernelProvisioner(LocalProvisioner):
+        """jupyter_client's ``LocalProvisioner``, launching through the book's fork server when
+        one runs (``kernel_forkserver.forked_kernel``), with the ``process``, ``pid``, ``pgid``
+        and ``cwd`` its own launch would set: the ``thandle-forked`` provisioner."""
 
-        process = kernel_forkserver.forked_kernel(cmd, kwargs)
-        if process is None:
-            return await super().launch_kernel(cmd, **kwargs)
-        check_versions(("jupyter_client",))
-        self.process = process
-        self.pid = self.pgid = process.pid
-        self.cwd = process.cwd
-        return self.connection_info
+        async def launch_kernel(self, cmd: list[str], **kwargs):
+            import kernel_forkserver  # which imports this module
+
+            process = kernel_forkserver.forked_kernel(cmd, kwargs)
+            if process is None:
+                return await super().launch_kernel(cmd, **kwargs)
+            check_versions(("jupyter_client",))
+            self.process = process
+            self.pid = self.pgid = process.pid
+            self.cwd = process.cwd
+            return self.connection_info
+
+    globals()[name] = ForkedKernelProvisioner
+    return ForkedKernelProvisioner
 
 
 def script_identity(script) -> tuple[str, int, tuple]:

@@ -19,8 +19,6 @@ import time
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from pathlib import Path
 
-import nbformat
-
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 
@@ -100,6 +98,7 @@ def merge_stream_chunks(notebook) -> None:
 def execute_one(path: str, cwd: str, timeout, allow_errors: bool) -> dict:
     """Worker: execute one notebook with nbclient, then :data:`~chapter_deps.PROBE` for the
     modules it imported; the notebook is None when a cell failed (``error`` says why)."""
+    import nbformat
     from nbclient import NotebookClient
 
     for _attempt in range(KERNEL_START_ATTEMPTS):
@@ -167,6 +166,8 @@ def main(argv: list[str] | None = None) -> int:
 
 def _stale(chapters, records, cache, force) -> list[Path]:
     """The chapters without a current cached run; a run that is no longer current is dropped."""
+    import nbformat
+
     stale = []
     for path in chapters:
         chapter = str(path.relative_to(ROOT))
@@ -187,7 +188,7 @@ def _stale(chapters, records, cache, force) -> list[Path]:
 
 def _fill(args, config: dict) -> int:
     """Execute and cache the stale chapters of ``args``."""
-    from jupyter_cache import get_cache  # imported here: the test harness loads this module
+    from jupyter_cache import get_cache  # here, not above: the test harness loads this module
     from jupyter_cache.base import CacheBundleIn
 
     chapters = [Path(c).resolve() for c in args.chapters] or toc_notebooks()
