@@ -84,6 +84,8 @@ def test_the_fork_server_is_closed_when_the_fill_returns(monkeypatch, fill):
     monkeypatch.setattr(execute_chapters, "ForkServer", lambda: server)
     monkeypatch.setattr(execute_chapters, "use_forked_kernels", lambda: None)
     monkeypatch.setattr(execute_chapters, "_fill", fill)
+    # conf.py is written by `make book`; `make check` runs without it
+    monkeypatch.setattr(execute_chapters, "book_config", lambda: {"mode": "cache", "in_temp": False})
     try:
         assert execute_chapters.main(["--jobs", "1"]) == 0
     except ZeroDivisionError:
