@@ -8,6 +8,8 @@ the conservation laws of the exact free motion.
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 import sympy as sp
 from hypothesis import assume, given, settings
@@ -50,16 +52,19 @@ def test_moments_scale_as_density_times_length_to_the_fifth(handle, k, rho_facto
     assert np.isclose(scaled.mass, rho_factor * k**3 * handle.mass, rtol=1e-12)
 
 
-_symbols = symbolic.symbols()
-_moments = sp.lambdify(
-    (_symbols.R1, _symbols.H1, _symbols.R2, _symbols.H2), list(symbolic.inertia_tensor().diagonal()), "math"
-)
+@functools.cache
+def _moments():
+    """The symbolic principal moments as a function of R1, H1, R2, H2 (made when first used,
+    not when pytest collects this module in every worker)."""
+    symbols = symbolic.symbols()
+    arguments = (symbols.R1, symbols.H1, symbols.R2, symbols.H2)
+    return sp.lambdify(arguments, list(symbolic.inertia_tensor().diagonal()), "math")
 
 
 @settings(max_examples=200, deadline=None)
 @given(handles)
 def test_symbolic_integration_agrees_with_composite_numerics(handle):
-    by_integration = handle.density * np.array(_moments(handle.R1, handle.H1, handle.R2, handle.H2))
+    by_integration = handle.density * np.array(_moments()(handle.R1, handle.H1, handle.R2, handle.H2))
     np.testing.assert_allclose(handle.principal_moments(), by_integration, rtol=1e-10)
 
 
