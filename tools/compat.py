@@ -16,14 +16,17 @@ version, and ``tests/unit/test_compat.py`` fails then too.
    and kernel (``tests/book/nbval_reuse.py`` runs its probes there, one execution of every
    chapter less per `make test`); jupyter_client's ``LocalProvisioner``, subclassed with its
    ``process``, ``pid``, ``pgid`` and ``cwd`` set (:class:`ForkedKernelProvisioner`, about 40 %
-   of the fill's CPU); Sphinx's script objects (:func:`script_identity`: a duplicate script is
-   a console error).
+   of the fill's CPU), with Python's calls for a fork without exec (:func:`freeze_for_forks`,
+   :func:`end_forked_child`); Sphinx's script objects (:func:`script_identity`: a duplicate
+   script is a console error).
 
 ``tests/book/test_parallel_build.py`` shows that entries 1 and 2 are needed and enough.
 """
 
 from __future__ import annotations
 
+import gc
+import os
 from importlib.metadata import version
 
 import psutil
@@ -40,6 +43,13 @@ VERIFIED = {
 }
 
 UNDECLARED_PARALLEL_SAFE = ("sphinx_multitoc_numbering", "sphinx-mathjax-offline", "sphinx_jupyterbook_latex")
+
+#: What a parallel build says of each extension that entries 1 and 2 mend, without them
+#: (``tests/book/test_parallel_build.py`` builds a small book with each).
+WITHOUT_ENTRY = {
+    "sphinx_proof": "merge_domaindata must be implemented",
+    **{name: "does not declare if it is safe for parallel reading" for name in UNDECLARED_PARALLEL_SAFE},
+}
 
 #: What every local extension of the book returns from its ``setup``: none keeps state
 #: across documents that a worker of a parallel build would lose.
@@ -114,6 +124,18 @@ def run_in_nbval_kernel(collector, code: str, timeout: float) -> tuple[list[dict
         kernel.kc.execute_interactive(code, timeout=timeout, output_hook=keep, **options)
     errors = ["\n".join(out["traceback"]) for out in outputs if out["output_type"] == "error"]
     return outputs, (errors or [None])[0]
+
+
+def freeze_for_forks() -> None:
+    """Keep the fork server's objects out of its kernels' collections (``gc.freeze``, Python's
+    documented call before a fork without exec; without it the fill takes about 11 % longer)."""
+    gc.freeze()
+
+
+def end_forked_child(status: int) -> None:
+    """End a forked kernel without the server's exit handlers (``os._exit``, Python's exit for
+    a child after a fork)."""
+    os._exit(status)
 
 
 class ForkedKernel(psutil.Process):

@@ -16,7 +16,6 @@ path (python/cpython#117378).
 from __future__ import annotations
 
 import contextlib
-import gc
 import importlib
 import json
 import os
@@ -30,7 +29,7 @@ import tempfile
 import traceback
 from pathlib import Path
 
-from compat import ForkedKernel
+from compat import ForkedKernel, end_forked_child, freeze_for_forks
 
 #: Imported by the server before it forks; each is imported by (nearly) every chapter
 #: (``sympy.physics.units`` by SymPy's ``simplify`` on its first call).
@@ -68,9 +67,7 @@ def _serve(listening: int) -> None:
     hooked = [name for name in SHELL_HOOKED if name in sys.modules]
     if hooked:
         raise RuntimeError(f"the fork server imported {hooked}, which must be imported inside a kernel")
-    # Python's documented call before a fork without exec: the kernels' collections leave the
-    # server's objects alone (they live as long as the kernels; without it, the fill takes ~11 % longer).
-    gc.freeze()
+    freeze_for_forks()
     signal.signal(signal.SIGCHLD, lambda *_: _reap())  # kernels' CPU time counts as ours
     listener = socket.socket(fileno=listening)
     # The caller holds our stdin: when it closes (or the caller dies), stop serving.
@@ -130,7 +127,7 @@ def _become_kernel(request: dict, ready: int) -> None:
     finally:
         sys.stdout.flush()
         sys.stderr.flush()
-        os._exit(status)  # Python's exit for a forked child: not the server's exit handlers
+        end_forked_child(status)
 
 
 def forkable(argv: list[str]) -> bool:

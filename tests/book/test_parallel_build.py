@@ -22,13 +22,7 @@ ROOT = Path(__file__).resolve().parents[2]
 TOOLS = ROOT / "tools"
 sys.path.insert(0, str(TOOLS))
 
-from compat import UNDECLARED_PARALLEL_SAFE  # noqa: E402
-
-#: What a parallel build says of each extension that entries 1 and 2 of compat mend, without them.
-WITHOUT_ENTRY = {
-    "sphinx_proof": "merge_domaindata must be implemented",
-    **{name: "does not declare if it is safe for parallel reading" for name in UNDECLARED_PARALLEL_SAFE},
-}
+from compat import WITHOUT_ENTRY  # noqa: E402
 
 #: The sphinx-build of the environment running the tests (`make test` runs them in its venv).
 SPHINX = [str(Path(sys.executable).parent / "sphinx-build"), "-W", "--keep-going", "-q"]
