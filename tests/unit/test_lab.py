@@ -402,20 +402,22 @@ def test_the_command_line_runs_as_python_m_thandle(tmp_path):
     assert run.returncode == 0, run.stderr
     assert run.stderr == "" and f"written {out}" in run.stdout
     assert read_phyphox(out).t.size == example_tosses().recording.t.size
-    refused = subprocess.run(
-        [sys.executable, "-m", "thandle", "simulate-phyphox", str(out), "--layout", "tar"],
-        capture_output=True,
-        text=True,
-        check=False,
-    )
-    assert refused.returncode == 2 and "invalid choice: 'tar'" in refused.stderr
-    seed = subprocess.run(
-        [sys.executable, "-m", "thandle", "simulate-phyphox", str(out), "--seed", "0"],
-        capture_output=True,
-        text=True,
-        check=False,
-    )
-    assert seed.returncode == 2 and "seed" in seed.stderr and "Traceback" not in seed.stderr
+
+
+@pytest.mark.parametrize(
+    "options, message",
+    [(["--layout", "tar"], "invalid choice: 'tar'"), (["--seed", "0"], "seed")],
+)
+def test_the_command_line_refuses_a_bad_argument_with_a_usage_message(tmp_path, capsys, options, message):
+    """The parser that ``python -m thandle`` runs (the subprocess above), called in this process."""
+    from thandle.__main__ import main
+
+    with pytest.raises(SystemExit) as exit_:
+        main(["simulate-phyphox", str(tmp_path / "toss.zip"), *options])
+    printed = capsys.readouterr()
+    assert exit_.value.code == 2 and printed.out == ""
+    assert printed.err.startswith("usage: python -m thandle") and message in printed.err
+    assert "Traceback" not in printed.err and not (tmp_path / "toss.zip").exists()
 
 
 # ----------------------------------------------------------------------------- the widget

@@ -2,7 +2,7 @@
 
 The reference motion is an orientation integrated here, independently of the package:
 Euler's equations and the quaternion kinematics dq/dt = q (x) (0, omega) / 2 (scalar
-first), by DOP853 at rtol 1e-12, atol 1e-14.
+first), by Hairer's DOP853 at rtol 1e-12, atol 1e-14.
 """
 
 from __future__ import annotations
@@ -13,7 +13,7 @@ import math
 import numpy as np
 import pytest
 import sympy as sp
-from scipy.integrate import solve_ivp
+from scipy.integrate import ode
 from scipy.spatial.transform import Rotation
 
 from thandle import THandle
@@ -33,8 +33,10 @@ TWO_PI = 2.0 * math.pi
 def integrate_attitude(I, omega0, t, rtol=1e-12, atol=1e-14):
     """Body -> space rotations at the times t (R(0) = identity) and body omega, by DOP853.
 
-    The right-hand side works on Python floats (numpy scalars' arithmetic costs several
-    times more, and the integrations near equal moments take tens of thousands of steps)."""
+    Hairer's Fortran DOP853 through scipy's ``ode``, not the ``solve_ivp`` that the package
+    uses: an independent implementation of the method, whose steps are not Python's (the
+    integrations near equal moments take tens of thousands of them). The right-hand side
+    works on Python floats, whose arithmetic costs several times less than numpy scalars'."""
     i1, i2, i3 = (float(m) for m in I)
     k1, k2, k3 = (i2 - i3) / i1, (i3 - i1) / i2, (i1 - i2) / i3
 
@@ -51,12 +53,15 @@ def integrate_attitude(I, omega0, t, rtol=1e-12, atol=1e-14):
             0.5 * (s * w3 + x * w2 - yq * w1),
         ]
 
-    y0 = np.concatenate([omega0, [1.0, 0.0, 0.0, 0.0]])
-    sol = solve_ivp(rhs, (0.0, t[-1]), y0, method="DOP853", t_eval=t, rtol=rtol, atol=atol)
-    assert sol.success
-    q = sol.y[3:].T
-    q = q / np.linalg.norm(q, axis=1, keepdims=True)
-    return Rotation.from_quat(q[:, [1, 2, 3, 0]]), sol.y[:3].T
+    solver = ode(rhs).set_integrator("dop853", rtol=rtol, atol=atol, nsteps=10**7)
+    solver.set_initial_value(np.concatenate([omega0, [1.0, 0.0, 0.0, 0.0]]), 0.0)
+    y = []
+    for time in t:
+        y.append(solver.y.copy() if time == solver.t else solver.integrate(time).copy())
+        assert solver.successful(), solver.get_return_code()
+    y = np.array(y)
+    q = y[:, 3:] / np.linalg.norm(y[:, 3:], axis=1, keepdims=True)
+    return Rotation.from_quat(q[:, [1, 2, 3, 0]]), y[:, :3]
 
 
 def rotation_angle_about(rotation, axis):
@@ -328,9 +333,10 @@ NEAR_SYMMETRIC = [(d, w0) for d in (3e-3, 1e-3, 3e-4) for w0 in ((0.05, 1.0, 0.0
 def test_closed_form_attitude_with_two_nearly_equal_moments(d, w0):
     """Largest matrix-entry difference over two polhode periods, against two integrations:
     thandle.euler.orientation and the independent quaternion integration above, both at
-    DOP853's tightest tolerance (rtol 2.3e-14). At rtol 1e-12 the integrations themselves
-    drift by up to 4e-8 over these long periods (hundreds of seconds), at the tightest by
-    4e-10; the closed form stays within 1e-9 of both."""
+    DOP853's tightest tolerance (rtol 2.3e-14). Over these long periods (hundreds of seconds)
+    the package's integration drifts from the closed form by up to 4e-8 at rtol 1e-12 and
+    4e-10 at the tightest, the independent one by 7e-11 and 3e-12; the closed form stays
+    within 1e-9 of both."""
     I, w0 = np.array([1.0 + d, 1.0, 0.15]), np.array(w0)
     t = np.linspace(0.0, 2.0 * polhode_period(I, w0), 40)
     exact = orientation_exact(I, w0, t).as_matrix()
