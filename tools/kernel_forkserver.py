@@ -3,10 +3,9 @@
 A fresh kernel spends 2-3 s of a core on imports before a chapter's first cell runs. The
 server pays that once: it imports :data:`PRELOAD`, computes :data:`SHARED_RESULTS`, then forks
 one child per kernel, which runs ``ipykernel_launcher`` with the arguments, environment and
-folder the kernel manager asked for, in its own session. docs/architecture.md, "How a chapter
-becomes a page", tells how kernels reach it (the ``thandle-forked`` provisioner of
-tools/compat.py). Without a server (``THANDLE_KERNEL_SERVER`` unset) kernels start the
-ordinary way; with ``THANDLE_REFUSE_KERNELS=1`` (Sphinx in `make book`) none starts.
+folder the kernel manager asked for, in its own session. Kernels reach it through the
+``thandle-forked`` provisioner of tools/compat.py (docs/architecture.md, "How a chapter
+becomes a page").
 
 Not :mod:`multiprocessing`'s forkserver: in Python 3.11 the fill's workers, themselves forked,
 cannot use it (python/cpython#86354), and it does not find a preload module on the caller's
@@ -139,8 +138,9 @@ def forkable(argv: list[str]) -> bool:
 def forked_kernel(cmd: list[str], options: dict) -> ForkedKernel | None:
     """A kernel for ``cmd`` and the provisioner's launch ``options`` (``env``, ``cwd``, the
     streams, ``independent``), forked by the running server; None where it must be launched the
-    ordinary way (no server, another command, streams the caller holds). RuntimeError under
-    ``THANDLE_REFUSE_KERNELS=1``: the execution cache missed a notebook."""
+    ordinary way (no server, ``THANDLE_KERNEL_SERVER`` unset; another command; streams the
+    caller holds). RuntimeError under ``THANDLE_REFUSE_KERNELS=1`` (Sphinx in `make book`):
+    the execution cache missed a notebook."""
     if os.environ.get(REFUSE) == "1":
         raise RuntimeError(
             f"a kernel was asked for with {REFUSE}=1: the execution cache missed a notebook "

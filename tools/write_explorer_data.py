@@ -1,12 +1,10 @@
 """Write the static explorer's data, computed by thandle, for `make book`.
 
 Into a folder that ``html_static_path`` serves from ``_static/``: the model's constants, the
-book's axis colours and where the region map's axes sit in its image
-(``thandle-explorer-data.mjs``); the live explorer's region map (``thandle-explorer-map.png``);
-the explorer and the 3D view each as one classic script with the model and the data
-(``thandle-explorer-classic.js``, ``thandle-flip3d.js``: browsers refuse ES modules on pages
-opened from disk); the book's handle at t = 0, which the 3D view shows without WebGL and the
-PDF prints (``thandle-flip3d-still.png``).
+book's axis colours and where the region map's axes sit in its image; the live explorer's
+region map; the explorer and the 3D view each as one classic script with the model and the
+data (browsers refuse ES modules on pages opened from disk); the book's handle at t = 0,
+which the 3D view shows without WebGL and the PDF prints.
 
 Usage: ``.venv/bin/python tools/write_explorer_data.py _build/explorer-data``
 """
