@@ -186,10 +186,11 @@ class ForkServer:
         os.environ[SERVER] = self.address
 
     def close(self) -> None:
-        """Stop serving; kernels still running keep running until they are shut down."""
+        """Stop serving, at once even while the server imports (a fill with nothing to execute)."""
         if os.environ.get(SERVER) == self.address:
             del os.environ[SERVER]
         self.process.stdin.close()
+        self.process.terminate()
         self.process.wait()
         self.folder.cleanup()
 

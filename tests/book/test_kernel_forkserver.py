@@ -269,3 +269,17 @@ def test_a_server_that_stops_before_answering_is_named_in_the_error(monkeypatch,
     finally:
         hang_up.join()
         listener.close()
+
+
+def test_a_server_closed_while_it_imports_is_stopped_not_waited_for():
+    """A fill with nothing to execute closes its server seconds before the server would have
+    imported :data:`~kernel_forkserver.PRELOAD`: it is stopped (SIGTERM), not waited for, and
+    its address is gone."""
+    import signal
+
+    from kernel_forkserver import SERVER, ForkServer
+
+    server = ForkServer()
+    server.close()
+    assert server.process.returncode == -signal.SIGTERM
+    assert SERVER not in os.environ and not os.path.exists(server.address)
