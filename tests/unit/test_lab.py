@@ -15,6 +15,7 @@ import pytest
 from scipy.integrate import solve_ivp
 from scipy.spatial.transform import Rotation
 
+import thandle.__main__ as command_line
 from thandle.euler import euler_rhs, torque_free_exact
 from thandle.flip import flip_times
 from thandle.lab import (
@@ -368,14 +369,12 @@ def test_free_flights_finds_a_flight_with_drag_and_jitter_on_its_own_clock():
 
 
 def test_the_command_line_writes_the_example_recording_reproducibly(tmp_path):
-    from thandle.__main__ import main
-
-    first = main(["simulate-phyphox", str(tmp_path / "a.zip")])
-    second = main(["simulate-phyphox", str(tmp_path / "b.zip"), "--seed", "1"])
+    first = command_line.main(["simulate-phyphox", str(tmp_path / "a.zip")])
+    second = command_line.main(["simulate-phyphox", str(tmp_path / "b.zip"), "--seed", "1"])
     assert first.read_bytes() == second.read_bytes()
     back = read_phyphox(first)
     assert np.allclose(back.omega, example_tosses().recording.omega, rtol=1e-9, atol=1e-12)
-    csv = main(
+    csv = command_line.main(
         [
             "simulate-phyphox",
             str(tmp_path / "c.csv"),
@@ -410,10 +409,8 @@ def test_the_command_line_runs_as_python_m_thandle(tmp_path):
 )
 def test_the_command_line_refuses_a_bad_argument_with_a_usage_message(tmp_path, capsys, options, message):
     """The parser that ``python -m thandle`` runs (the subprocess above), called in this process."""
-    from thandle.__main__ import main
-
     with pytest.raises(SystemExit) as exit_:
-        main(["simulate-phyphox", str(tmp_path / "toss.zip"), *options])
+        command_line.main(["simulate-phyphox", str(tmp_path / "toss.zip"), *options])
     printed = capsys.readouterr()
     assert exit_.value.code == 2 and printed.out == ""
     assert printed.err.startswith("usage: python -m thandle") and message in printed.err
@@ -474,8 +471,6 @@ def test_moments_figure_shows_the_fitted_ratios_as_bar_heights():
 def test_the_command_lines_example_runs():
     """pytest's --doctest-modules leaves __main__.py alone: its example is run here."""
     import doctest
-
-    import thandle.__main__ as command_line
 
     result = doctest.testmod(command_line, optionflags=doctest.ELLIPSIS | doctest.NORMALIZE_WHITESPACE)
     assert result.attempted == 3 and result.failed == 0
